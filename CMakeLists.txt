@@ -57,7 +57,7 @@ viscogas_library(hydro src/hydro/grid.cpp src/hydro/frame.cpp src/hydro/transpor
                  src/hydro/effects/cooling.cpp)
 target_link_libraries(viscogas_hydro PUBLIC viscogas_physics SUNDIALS::arkode SUNDIALS::nvecserial)
 
-viscogas_library(md src/md/engine.cpp)
+viscogas_library(md src/md/engine.cpp src/md/event_calendar.cpp)
 target_link_libraries(viscogas_md PUBLIC viscogas_physics)
 
 viscogas_library(io src/io/output_dir.cpp src/io/hdf5_file.cpp)
@@ -69,7 +69,7 @@ viscogas_library(cases src/cases/case.cpp src/cases/schema.cpp src/cases/schema_
 target_link_libraries(viscogas_cases PUBLIC viscogas_physics viscogas_hydro tomlplusplus::tomlplusplus fmt::fmt)
 target_compile_definitions(viscogas_cases PRIVATE VISCOGAS_SOURCE_CASES_DIR="${CMAKE_SOURCE_DIR}/cases")
 
-viscogas_library(app src/app/run.cpp src/app/run_linear.cpp src/app/run_hydro.cpp src/app/run_md.cpp src/app/interrupt.cpp
+viscogas_library(app src/app/run.cpp src/app/run_linear.cpp src/app/run_hydro.cpp src/app/run_md.cpp src/app/interrupt.cpp src/app/progress.cpp
                  src/app/bench_hydro.cpp src/app/bench_md.cpp)
 target_link_libraries(viscogas_app PUBLIC viscogas_cases viscogas_linear viscogas_hydro viscogas_md viscogas_io
                       nlohmann_json::nlohmann_json fmt::fmt)

@@ -1,12 +1,12 @@
 // Case -> hydro objects, run, and the outputs summary.json, results.h5, fields.xdmf
 // (layout in docs/outputs.md).
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <viscogas/app/interrupt.hpp>
+#include <viscogas/app/progress.hpp>
 #include <viscogas/app/run.hpp>
 #include <viscogas/cases/case_physics.hpp>
 #include <viscogas/hydro/initial.hpp>
@@ -22,13 +22,6 @@ hydro::Limiter limiter_of(const std::string& s) {
   if (s == "minmod") return hydro::Limiter::kMinmod;
   if (s == "unlimited") return hydro::Limiter::kUnlimited;
   return hydro::Limiter::kUpwind1;
-}
-
-std::string duration_text(double s) {
-  if (!std::isfinite(s)) return "?";
-  if (s < 60) return fmt::format("{:.0f}s", s);
-  if (s < 3600) return fmt::format("{:.0f}m{:02.0f}s", std::floor(s / 60), std::fmod(s, 60));
-  return fmt::format("{:.0f}h{:02.0f}m", std::floor(s / 3600), std::fmod(s / 60, 60));
 }
 
 // First collision count at which pred(row) holds, or NaN.
@@ -105,22 +98,21 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
   auto stepper = hydro::make_time_stepper(p.stepper, y.size());
   hydro::RunHooks hooks;
   hooks.should_stop = stop_requested;
-  const bool show = !opts.quiet && isatty(STDERR_FILENO);
+  Progress progress(opts.quiet);
   const auto t0 = std::chrono::steady_clock::now();
-  if (show) {
+  if (!opts.quiet)
     hooks.progress = [&](const hydro::Diagnostics& d, double fraction) {
+      if (!progress.due()) return;
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      fmt::print(
-          stderr,
-          "\rhydro {}: C = {:.6g} collisions/particle, tau = {:.6g}, {:.1f}%, E/E_HCS = {:.4f}, "
-          "{:.0f} steps/s, about {} left   ",
-          c.name(), d.collisions, d.tau, 100 * fraction, d.energy_hcs, stepper->steps() / wall,
-          duration_text(wall * (1 - fraction) / std::max(fraction, 1e-9)));
+      progress.report(
+          fmt::format("hydro {}: C = {:.6g} collisions/particle, tau = {:.6g}, "
+                      "E/E_HCS = {:.4f}, {:.0f} steps/s",
+                      c.name(), d.collisions, d.tau, d.energy_hcs, stepper->steps() / wall),
+          fraction);
     };
-  }
   const hydro::RunResult r = hydro::run(*p.rhs, *stepper, y, p.settings, hooks);
-  if (show) fmt::print(stderr, "\n");
+  progress.finish();
   write_hydro_outputs(c, opts, od, p, r);
   if (!opts.quiet) {
     const auto& f = r.series.back();

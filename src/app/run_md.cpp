@@ -1,7 +1,6 @@
 // Case -> md::Engine, run in chunks of md.series_interval collisions per particle, with
 // checkpoints and --resume; outputs summary.json, results.h5 (docs/outputs.md, docs/md.md).
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -11,6 +10,7 @@
 #include <numbers>
 #include <optional>
 #include <viscogas/app/interrupt.hpp>
+#include <viscogas/app/progress.hpp>
 #include <viscogas/app/run.hpp>
 #include <viscogas/cases/case_physics.hpp>
 #include <viscogas/io/output_dir.hpp>
@@ -39,12 +39,13 @@ struct CoarseFields {
   double flow_energy = 0;
 };
 
-CoarseFields coarse_grain(const md::Engine& e, double mass, int nx, int ny) {
+CoarseFields coarse_grain(const md::Engine& e, const std::vector<md::Disk>& disks, double mass,
+                          int nx, int ny) {
   const auto cells = static_cast<std::size_t>(nx) * ny;
   CoarseFields f;
   std::vector<double> count(cells, 0), sx(cells, 0), sy(cells, 0), s2(cells, 0);
   const double L = e.box_side(), s = e.velocity_scale();
-  for (const auto& d : e.disks()) {
+  for (const auto& d : disks) {
     const int i = std::min(nx - 1, static_cast<int>(d.x / L * nx));
     const int j = std::min(ny - 1, static_cast<int>(d.y / L * ny));
     const auto c = static_cast<std::size_t>(j) * nx + i;
@@ -75,7 +76,7 @@ struct RunnerState {
   double last_virial = 0, last_time = 0;
 };
 
-constexpr char kMagic[8] = {'V', 'G', 'M', 'D', 'C', 'K', 'P', '2'};
+constexpr char kMagic[8] = {'V', 'G', 'M', 'D', 'C', 'K', 'P', '3'};
 
 template <typename T>
 void put(std::ostream& o, const T& v) {
@@ -111,7 +112,6 @@ void write_checkpoint(const io::OutputDir& od, const std::string& case_text,
     put(o, e.scale);
     put(o, e.time_before);
     put(o, e.energy_ref);
-    put(o, e.since_check);
     put(o, e.stats);
     put(o, r.last_virial);
     put(o, r.last_time);
@@ -150,8 +150,7 @@ void read_checkpoint(const std::filesystem::path& file, const std::string& case_
           "--set options (its case.toml is in the same directory)"}});
   get_vec(i, e.disks);
   get_vec(i, e.counts);
-  get(i, e.scale), get(i, e.time_before), get(i, e.energy_ref), get(i, e.since_check),
-      get(i, e.stats);
+  get(i, e.scale), get(i, e.time_before), get(i, e.energy_ref), get(i, e.stats);
   get(i, r.last_virial), get(i, r.last_time);
   std::uint64_t n = 0;
   get(i, n);
@@ -207,6 +206,7 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
   }
   auto& e = *engine;
   auto record = [&] {
+    const std::vector<md::Disk> disks = e.disks();  // id order, all at the current time
     Row row{};
     row.collisions = e.collisions_per_particle();
     row.time = e.physical_time();
@@ -221,7 +221,7 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
     rs.last_time = row.time;
     double v2 = 0, v4 = 0;
     const double s = e.velocity_scale();
-    for (const auto& d : e.disks()) {
+    for (const auto& d : disks) {
       const double q = s * s * (d.ux * d.ux + d.uy * d.uy);
       v2 += q;
       v4 += q * q;
@@ -229,13 +229,13 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
     row.kurtosis = v4 * n / (v2 * v2);
     e.total_momentum(row.px, row.py);
     std::optional<CoarseFields> cg;
-    if (gx > 0) cg = coarse_grain(e, gas.mass, gx, gy);
+    if (gx > 0) cg = coarse_grain(e, disks, gas.mass, gx, gy);
     row.flow_energy = cg ? cg->flow_energy : NAN;
     const double vt = std::sqrt(2.0 * row.energy / gas.mass);  // thermal speed: reduced w = u / v_T
     for (int l : modes) {
       const double k = 2.0 * std::numbers::pi * l / L;
       std::complex<double> r = 0, wx = 0, wy = 0;
-      for (const auto& d : e.disks()) {
+      for (const auto& d : disks) {
         const auto ph = std::polar(1.0, -k * d.x);
         r += ph;
         wx += s * d.ux / vt * ph;
@@ -260,7 +260,7 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
           sn.wy.push_back(cg->uy[q] / vt);
         }
       }
-      for (const auto& d : e.disks()) {
+      for (const auto& d : disks) {
         sn.x.push_back(d.x);
         sn.y.push_back(d.y);
         sn.vx.push_back(s * d.ux);
@@ -273,8 +273,9 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
     e.resync();
     record();
   }
-  const bool show = !opts.quiet && isatty(STDERR_FILENO);
+  Progress reporter(opts.quiet);
   auto last_report = std::chrono::steady_clock::now();
+  auto coll_report = e.stats().collisions;
   const auto coll0 = e.stats().collisions;
   double next_ckpt =
       ckpt_interval > 0
@@ -294,29 +295,32 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
     double c_next = (std::floor(c_now / interval + 1e-9) + 1) * interval;
     if (by_collisions) c_next = std::min(c_next, end);
     const auto todo = static_cast<std::uint64_t>(std::llround((c_next - c_now) * n / 2.0));
-    if (!e.run(std::max<std::uint64_t>(todo, 1), by_collisions ? INFINITY : end)) {
+    const auto stop = e.run(std::max<std::uint64_t>(todo, 1), by_collisions ? INFINITY : end);
+    if (stop == md::RunStop::kNoEvents) {
       status = "failed: no events left";
       break;
     }
     e.resync();
     record();
+    if (stop == md::RunStop::kTime) break;  // at t_end exactly
     if (e.collisions_per_particle() >= next_ckpt) {
       write_checkpoint(od, case_text, e.state(), rs);
       next_ckpt += ckpt_interval;
     }
-    if (show && std::chrono::steady_clock::now() - last_report > std::chrono::seconds(1)) {
-      const double wall =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-      const double rate = (e.stats().collisions - coll0) / wall;
-      fmt::print(stderr,
-                 "\rmd {}: C = {:.6g} collisions/particle ({:.1f}%), E/E0 = {:.4g}, {:.3g} "
-                 "collisions/s   ",
-                 c.name(), e.collisions_per_particle(), 100 * progress(),
-                 e.energy_per_particle() / gas.T0, rate);
-      last_report = std::chrono::steady_clock::now();
+    if (reporter.due()) {
+      const auto now = std::chrono::steady_clock::now();
+      const double rate = static_cast<double>(e.stats().collisions - coll_report) /
+                          std::chrono::duration<double>(now - last_report).count();
+      reporter.report(fmt::format("md {}: C = {:.6g} collisions/particle, E/E0 = {:.4g}, "
+                                  "{:.3g} collisions/s",
+                                  c.name(), e.collisions_per_particle(),
+                                  e.energy_per_particle() / gas.T0, rate),
+                      std::min(1.0, progress()));
+      last_report = now;
+      coll_report = e.stats().collisions;
     }
   }
-  if (show) fmt::print(stderr, "\n");
+  reporter.finish();
   if (status == "interrupted") write_checkpoint(od, case_text, e.state(), rs);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -7,74 +7,126 @@
 
 namespace viscogas::md {
 
+namespace {
+// Calendar bucket width: this many times the mean time to a disk's next event, divided by N
+// (about that many events per bucket); measured in `viscogas bench md`.
+constexpr double kEventsPerBucket = 2.0;
+}  // namespace
+
 Engine::Engine(double box_side, double sigma, double mass, const physics::CollisionModel& model,
                std::vector<Disk> disks)
-    : L_(box_side), sigma_(sigma), mass_(mass), model_(model), disks_(std::move(disks)) {
-  counts_.assign(disks_.size(), 0);
-  double u2 = 0;
-  for (const auto& d : disks_) u2 += d.ux * d.ux + d.uy * d.uy;
-  energy_ref_ = 0.5 * u2 / disks_.size();
-  setup_cells_and_events();
+    : L_(box_side), sigma_(sigma), mass_(mass), model_(model) {
+  p_.resize(disks.size());
+  id_.resize(disks.size());
+  for (std::size_t k = 0; k < disks.size(); ++k) {
+    const auto& d = disks[k];
+    p_[k] = Particle{d.x, d.y, d.ux, d.uy, 0.0, INFINITY, 0, 0, 0, -1, 0};
+    id_[k] = static_cast<int>(k);
+  }
+  energy_ref_ = 0.5 * scaled_energy_sum() / p_.size();
+  rebuild();
 }
 
 Engine::Engine(double box_side, double sigma, double mass, const physics::CollisionModel& model,
                const EngineState& st)
-    : L_(box_side), sigma_(sigma), mass_(mass), model_(model), disks_(st.disks) {
-  counts_ = st.counts;
+    : L_(box_side), sigma_(sigma), mass_(mass), model_(model) {
+  if (st.counts.size() != st.disks.size())
+    throw std::invalid_argument("md: engine state with inconsistent sizes");
+  p_.resize(st.disks.size());
+  id_.resize(st.disks.size());
+  for (std::size_t k = 0; k < st.disks.size(); ++k) {
+    const auto& d = st.disks[k];
+    p_[k] = Particle{d.x, d.y, d.ux, d.uy, 0.0, INFINITY, static_cast<std::uint32_t>(st.counts[k]),
+                     0,   0,   -1,   0};
+    id_[k] = static_cast<int>(k);
+  }
   scale_ = st.scale;
   time_before_ = st.time_before;
   energy_ref_ = st.energy_ref;
-  since_check_ = st.since_check;
   stats_ = st.stats;
-  setup_cells_and_events();
+  rebuild();
 }
 
 EngineState Engine::state() const {
-  return {disks_, counts_, scale_, time_before_, energy_ref_, since_check_, stats_};
+  EngineState st{disks(), std::vector<std::uint64_t>(p_.size()), scale_, time_before_, energy_ref_,
+                 stats_};
+  for (std::size_t k = 0; k < p_.size(); ++k) st.counts[id_[k]] = p_[k].count;
+  return st;
+}
+
+std::vector<Disk> Engine::disks() const {
+  std::vector<Disk> out(p_.size());
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    const auto& a = p_[k];
+    out[id_[k]] = Disk{a.x, a.y, a.ux, a.uy, a.t};
+  }
+  return out;
 }
 
 void Engine::resync() {
   synchronise();
   time_before_ += now_ / scale_;
   now_ = 0.0;
-  for (auto& d : disks_) d.t = 0.0;
-  rebuild_heap();
+  rebuild();
 }
 
-// Predicts every event anew and heapifies.
-void Engine::rebuild_heap() {
-  for (int i = 0; i < static_cast<int>(disks_.size()); ++i) {
-    predict(i);
-    heap_[heap_pos_[i]].time = events_[i].time;
-  }
-  for (int p = static_cast<int>(disks_.size()) / 2; p >= 0; --p) heap_down(p);
+double Engine::scaled_energy_sum() const {
+  double u2 = 0;
+  for (const auto& a : p_) u2 += a.ux * a.ux + a.uy * a.uy;
+  return u2;
 }
 
-void Engine::setup_cells_and_events() {
-  const int n = static_cast<int>(disks_.size());
+// From disks all at epoch time now_ = 0: positions into [0, L), disks sorted by (cell, id)
+// (a function of positions and ids only, so that a run restored from a checkpoint has the
+// same order as the uninterrupted one), cell lists, every event predicted, a fresh queue.
+void Engine::rebuild() {
+  const int n = static_cast<int>(p_.size());
   m_ = std::max(3, static_cast<int>(std::floor(L_ / sigma_)));
+  if (m_ > 32767) throw std::invalid_argument("md: box wider than 32767 disk diameters");
   cell_ = L_ / m_;
   if (cell_ < sigma_) throw std::invalid_argument("md: box smaller than three disk diameters");
-  events_.assign(n, Event{});
-  cell_head_.assign(static_cast<std::size_t>(m_) * m_, -1);
-  next_.assign(n, -1);
-  prev_.assign(n, -1);
-  cell_idx_.assign(n, -1);
-  for (int i = 0; i < n; ++i) {
-    auto& d = disks_[i];
-    d.x -= L_ * std::floor(d.x / L_);
-    d.y -= L_ * std::floor(d.y / L_);
-    d.t = 0.0;
-    cell_insert(i, cell_of(d.x, d.y));
+  std::vector<std::uint64_t> key(n);
+  for (int k = 0; k < n; ++k) {
+    auto& a = p_[k];
+    a.x -= L_ * std::floor(a.x / L_);
+    a.y -= L_ * std::floor(a.y / L_);
+    a.t = 0.0;
+    const int c = cell_of(a.x, a.y);
+    a.cx = static_cast<std::int16_t>(c % m_);
+    a.cy = static_cast<std::int16_t>(c / m_);
+    key[k] = (static_cast<std::uint64_t>(c) << 32) | static_cast<std::uint32_t>(id_[k]);
   }
-  heap_.resize(n);
-  heap_pos_.resize(n);
-  for (int i = 0; i < n; ++i) {
-    predict(i);
-    heap_[i] = {events_[i].time, i};
-    heap_pos_[i] = i;
+  std::vector<int> order(n);
+  for (int k = 0; k < n; ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return key[a] < key[b]; });
+  std::vector<Particle> sorted(n);
+  std::vector<int> ids(n);
+  for (int k = 0; k < n; ++k) {
+    sorted[k] = p_[order[k]];
+    ids[k] = id_[order[k]];
   }
-  for (int p = n / 2; p >= 0; --p) heap_down(p);
+  p_ = std::move(sorted);
+  id_ = std::move(ids);
+  Cell empty;
+  empty.fill(-1);
+  cells_.assign(static_cast<std::size_t>(m_) * m_, empty);
+  for (int i = 0; i < n; ++i) cell_insert(i, cell_of(p_[i]));
+  u2_ = scaled_energy_sum();
+  // Predict everything, then size the calendar by the mean time to the next event.
+  std::vector<double> first(n);
+  double sum = 0;
+  int finite = 0;
+  for (int i = 0; i < n; ++i) {
+    find_collision(i);
+    first[i] = std::min(p_[i].coll_time, crossing_time(p_[i]));
+    if (std::isfinite(first[i])) {
+      sum += first[i];
+      ++finite;
+    }
+  }
+  const double mean = finite > 0 && sum > 0 ? sum / finite : 1.0;
+  queue_.reset(n, 0.0, kEventsPerBucket * mean / std::max(1, n), std::max(1, n));
+  for (int i = 0; i < n; ++i) queue_.update(i, first[i]);
 }
 
 // The periodic image of a separation closest to zero (|r| <= L/2 per component).
@@ -97,124 +149,173 @@ int Engine::cell_of(double x, double y) const {
 }
 
 void Engine::cell_insert(int i, int c) {
-  cell_idx_[i] = c;
-  prev_[i] = -1;
-  next_[i] = cell_head_[c];
-  if (next_[i] >= 0) prev_[next_[i]] = i;
-  cell_head_[c] = i;
+  for (auto& slot : cells_[c])
+    if (slot < 0) {
+      slot = i;
+      return;
+    }
+  throw std::logic_error("md: more than 4 disks in one cell, so disks overlap");
 }
 
-void Engine::cell_remove(int i) {
-  const int c = cell_idx_[i];
-  if (prev_[i] >= 0)
-    next_[prev_[i]] = next_[i];
-  else
-    cell_head_[c] = next_[i];
-  if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
+void Engine::cell_remove(int i, int c) {
+  auto& cell = cells_[c];
+  int k = 0;
+  while (cell[k] != i) ++k;
+  int last = k;
+  while (last + 1 < kCellCapacity && cell[last + 1] >= 0) ++last;
+  cell[k] = cell[last];
+  cell[last] = -1;
 }
 
-void Engine::advance(int i, double t) {
-  auto& d = disks_[i];
-  d.x += d.ux * (t - d.t);
-  d.y += d.uy * (t - d.t);
-  d.t = t;
+void Engine::advance(Particle& a) const {
+  a.x += a.ux * (now_ - a.t);
+  a.y += a.uy * (now_ - a.t);
+  a.t = now_;
 }
 
-// The earliest event of disk i from now_: a collision with a disk in the 3x3 cells around
-// it, or leaving its cell.
-void Engine::predict(int i) {
-  const auto& a = disks_[i];
-  const double xi = a.x + a.ux * (now_ - a.t), yi = a.y + a.uy * (now_ - a.t);
-  const int c = cell_idx_[i], cx = c % m_, cy = c / m_;
-  Event best;
-  // Cell crossing.
-  const double x_lo = cx * cell_, y_lo = cy * cell_;
+// Epoch time at which disk a leaves its cell (never before now_), INFINITY at rest.
+double Engine::crossing_time(const Particle& a) const {
+  const double x_lo = a.cx * cell_, y_lo = a.cy * cell_;
   double tx = INFINITY, ty = INFINITY;
   if (a.ux > 0)
-    tx = (x_lo + cell_ - xi) / a.ux;
+    tx = (x_lo + cell_ - a.x) / a.ux;
   else if (a.ux < 0)
-    tx = (x_lo - xi) / a.ux;
+    tx = (x_lo - a.x) / a.ux;
   if (a.uy > 0)
-    ty = (y_lo + cell_ - yi) / a.uy;
+    ty = (y_lo + cell_ - a.y) / a.uy;
   else if (a.uy < 0)
-    ty = (y_lo - yi) / a.uy;
-  best.time = now_ + std::max(0.0, std::min(tx, ty));
-  best.partner = std::isfinite(best.time) ? -1 : -2;
+    ty = (y_lo - a.y) / a.uy;
+  return std::max(now_, a.t + std::min(tx, ty));
+}
+
+// Collisions of disk i (at xi, yi now) with the disks of the given cells earlier than
+// best.coll_time. Memory latency, not arithmetic, sets the cost at large N: the cells are
+// all read first and the disks in them all fetched before any is used, so that the cache
+// misses overlap instead of following one another.
+void Engine::scan_cells(int i, const int* cells, int ncells, double xi, double yi,
+                        Particle& best) const {
+  for (int k = 0; k < ncells; ++k) __builtin_prefetch(&cells_[cells[k]]);
+  int cand[9 * kCellCapacity];
+  int n = 0;
+  for (int k = 0; k < ncells; ++k) {  // (measured: faster than a branch-free gather)
+    const Cell& cl = cells_[cells[k]];
+    for (int q = 0; q < kCellCapacity && cl[q] >= 0; ++q)
+      if (cl[q] != i) cand[n++] = cl[q];
+  }
+  for (int k = 0; k < n; ++k) __builtin_prefetch(&p_[cand[k]]);
+  const auto& a = p_[i];
   const double s2 = sigma_ * sigma_;
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx) {
-      const int nc = ((cy + dy + m_) % m_) * m_ + (cx + dx + m_) % m_;
-      for (int j = cell_head_[nc]; j >= 0; j = next_[j]) {
-        if (j == i) continue;
-        const auto& b = disks_[j];
-        double rx = b.x + b.ux * (now_ - b.t) - xi, ry = b.y + b.uy * (now_ - b.t) - yi;
-        minimum_image(rx, ry);
-        const double vx = b.ux - a.ux, vy = b.uy - a.uy;
-        const double bdot = rx * vx + ry * vy;
-        if (bdot >= 0.0) continue;  // receding
-        const double r2 = rx * rx + ry * ry, v2 = vx * vx + vy * vy;
-        double dt;
-        if (r2 <= s2) {
-          dt = 0.0;  // overlapping by round-off and approaching: collide at once
-        } else {
-          const double disc = bdot * bdot - v2 * (r2 - s2);
-          if (disc < 0.0) continue;
-          dt = (r2 - s2) / (-bdot + std::sqrt(disc));  // the smaller root, without cancellation
-        }
-        if (now_ + dt < best.time) {
-          best.time = now_ + dt;
-          best.partner = j;
-          best.partner_count = counts_[j];
-        }
-      }
+  // Away from the box edges the separations are a few cells, never near L/2: no wrapping.
+  const bool interior = a.cx >= 2 && a.cx < m_ - 2 && a.cy >= 2 && a.cy < m_ - 2;
+  for (int k = 0; k < n; ++k) {
+    const int j = cand[k];
+    const auto& b = p_[j];
+    double rx = b.x + b.ux * (now_ - b.t) - xi, ry = b.y + b.uy * (now_ - b.t) - yi;
+    if (!interior) minimum_image(rx, ry);
+    const double vx = b.ux - a.ux, vy = b.uy - a.uy;
+    const double bdot = rx * vx + ry * vy;
+    if (bdot >= 0.0) continue;  // receding
+    const double r2 = rx * rx + ry * ry;
+    double dt;
+    if (r2 <= s2) {
+      dt = 0.0;  // overlapping by round-off and approaching: collide at once
+    } else {
+      const double disc = bdot * bdot - (vx * vx + vy * vy) * (r2 - s2);
+      if (disc < 0.0) continue;
+      dt = (r2 - s2) / (-bdot + std::sqrt(disc));  // the smaller root, without cancellation
     }
-  events_[i] = best;
+    if (now_ + dt < best.coll_time) {
+      best.coll_time = now_ + dt;
+      best.partner = j;
+      best.partner_count = b.count;
+    }
+  }
+}
+
+// The earliest collision of disk i from now_ with a disk in the 3x3 cells around it.
+void Engine::find_collision(int i) {
+  auto& a = p_[i];
+  const double xi = a.x + a.ux * (now_ - a.t), yi = a.y + a.uy * (now_ - a.t);
+  a.coll_time = INFINITY;
+  a.partner = -1;
+  const int x0 = wrap(a.cx - 1), x2 = wrap(a.cx + 1);
+  int cells[9], k = 0;
+  for (int dy = -1; dy <= 1; ++dy) {
+    const int row = wrap(a.cy + dy) * m_;
+    cells[k++] = row + x0;
+    cells[k++] = row + a.cx;
+    cells[k++] = row + x2;
+  }
+  scan_cells(i, cells, 9, xi, yi, a);
+}
+
+// The earliest event of disk i from now_: that collision, or leaving its cell.
+void Engine::predict(int i) {
+  find_collision(i);
+  schedule(i);
+}
+
+// After disk i moved one cell in direction (dx, dy): its predicted collision stays valid (its
+// velocity did not change); only the three cells that entered its 3x3 neighbourhood can
+// hold an earlier partner.
+void Engine::predict_after_crossing(int i, int dx, int dy) {
+  auto& a = p_[i];
+  int cells[3];
+  if (dx != 0) {
+    const int col = wrap(a.cx + dx);
+    for (int k = -1; k <= 1; ++k) cells[k + 1] = cell_index(col, wrap(a.cy + k));
+  } else {
+    const int row = wrap(a.cy + dy);
+    for (int k = -1; k <= 1; ++k) cells[k + 1] = cell_index(wrap(a.cx + k), row);
+  }
+  scan_cells(i, cells, 3, a.x, a.y, a);
+  schedule(i);
 }
 
 void Engine::collide(int i, int j) {
-  advance(i, now_);
-  advance(j, now_);
-  auto& a = disks_[i];
-  auto& b = disks_[j];
+  auto& a = p_[i];
+  auto& b = p_[j];
+  advance(a);
+  advance(b);
   double rx = b.x - a.x, ry = b.y - a.y;
   minimum_image(rx, ry);
   const double r = std::sqrt(rx * rx + ry * ry);
   const double ex = rx / r, ey = ry / r;
   const double g = (a.ux - b.ux) * ex + (a.uy - b.uy) * ey;  // > 0: approaching
   if (g > 0.0) {
+    const double before = a.ux * a.ux + a.uy * a.uy + b.ux * b.ux + b.uy * b.uy;
     const double eps = model_.restitution(scale_ * g);
     const double dv = 0.5 * (1.0 + eps) * g;
     a.ux -= dv * ex;
     a.uy -= dv * ey;
     b.ux += dv * ex;
     b.uy += dv * ey;
+    u2_ += a.ux * a.ux + a.uy * a.uy + b.ux * b.ux + b.uy * b.uy - before;
     stats_.virial += sigma_ * mass_ * dv * scale_;  // sigma x impulse on one disk (physical)
   }
-  ++counts_[i];
-  ++counts_[j];
+  ++a.count;
+  ++b.count;
   ++stats_.collisions;
 }
 
-void Engine::cross_cell(int i) {
-  advance(i, now_);
-  auto& d = disks_[i];
-  const int c = cell_idx_[i];
-  int cx = c % m_, cy = c / m_;
-  // Which boundary: the one reached (compare the remaining distances in time).
+// Moves disk i (leaving its cell now) into the neighbouring cell; (dx, dy) is the step.
+void Engine::cross_cell(int i, int& dx, int& dy) {
+  auto& d = p_[i];
+  advance(d);
+  const int c = cell_of(d);
+  int cx = d.cx, cy = d.cy;
+  // Which boundary: the one reached first, comparing the remaining distances over the
+  // speeds, rx / |ux| <= ry / |uy|, multiplied out (either choice is right at a corner).
   const double x_lo = cx * cell_, y_lo = cy * cell_;
-  double tx = INFINITY, ty = INFINITY;
-  if (d.ux > 0)
-    tx = (x_lo + cell_ - d.x) / d.ux;
-  else if (d.ux < 0)
-    tx = (x_lo - d.x) / d.ux;
-  if (d.uy > 0)
-    ty = (y_lo + cell_ - d.y) / d.uy;
-  else if (d.uy < 0)
-    ty = (y_lo - d.y) / d.uy;
-  if (tx <= ty)
-    cx += d.ux > 0 ? 1 : -1;
+  const double rx = d.ux > 0 ? x_lo + cell_ - d.x : d.x - x_lo;
+  const double ry = d.uy > 0 ? y_lo + cell_ - d.y : d.y - y_lo;
+  dx = dy = 0;
+  if (d.uy == 0 || (d.ux != 0 && rx * std::abs(d.uy) <= ry * std::abs(d.ux)))
+    dx = d.ux > 0 ? 1 : -1;
   else
-    cy += d.uy > 0 ? 1 : -1;
+    dy = d.uy > 0 ? 1 : -1;
+  cx += dx;
+  cy += dy;
   if (cx == m_) {
     cx = 0;
     d.x -= L_;
@@ -231,13 +332,15 @@ void Engine::cross_cell(int i) {
     cy = m_ - 1;
     d.y += L_;
   }
-  cell_remove(i);
-  cell_insert(i, cy * m_ + cx);
+  cell_remove(i, c);
+  d.cx = static_cast<std::int16_t>(cx);
+  d.cy = static_cast<std::int16_t>(cy);
+  cell_insert(i, cell_index(cx, cy));
   ++stats_.cell_crossings;
 }
 
 void Engine::synchronise() {
-  for (int i = 0; i < static_cast<int>(disks_.size()); ++i) advance(i, now_);
+  for (auto& a : p_) advance(a);
 }
 
 void Engine::rescale() {
@@ -245,63 +348,55 @@ void Engine::rescale() {
   time_before_ += now_ / scale_;
   now_ = 0.0;
   // Double u (exact in binary) until the scaled energy is back above 1/4 of its reference.
-  double u2 = 0;
-  for (const auto& d : disks_) u2 += d.ux * d.ux + d.uy * d.uy;
+  const double u2 = scaled_energy_sum();
   double factor = 1.0;
-  while (0.5 * u2 * factor * factor / disks_.size() < 0.25 * energy_ref_) factor *= 2.0;
-  for (auto& d : disks_) {
-    d.t = 0.0;
-    d.ux *= factor;
-    d.uy *= factor;
+  while (0.5 * u2 * factor * factor / p_.size() < 0.25 * energy_ref_) factor *= 2.0;
+  for (auto& a : p_) {
+    a.ux *= factor;
+    a.uy *= factor;
   }
   scale_ /= factor;
-  rebuild_heap();
+  rebuild();
   ++stats_.rescalings;
 }
 
-bool Engine::run(std::uint64_t collisions, double t_max) {
+RunStop Engine::run(std::uint64_t collisions, double t_max) {
   const std::uint64_t target = stats_.collisions + collisions;
+  const double threshold = 0.5 * energy_ref_ * p_.size();  // u2_ below it: rescale
   while (stats_.collisions < target) {
-    const int i = heap_[0].id;
-    const Event e = events_[i];
-    if (e.partner == -2 || !std::isfinite(e.time)) return false;
-    if (time_before_ + e.time / scale_ > t_max) return true;
-    now_ = e.time;
-    if (e.partner >= 0) {
-      if (counts_[e.partner] != e.partner_count) {
+    const int i = queue_.top();
+    if (i < 0) return RunStop::kNoEvents;  // no disk will move into another or out of its cell
+    const double t = queue_.time(i);
+    if (time_before_ + t / scale_ >= t_max) {
+      now_ = std::clamp((t_max - time_before_) * scale_, now_, t);
+      return RunStop::kTime;
+    }
+    queue_.pop();
+    now_ = t;
+    auto& a = p_[i];
+    if (a.partner >= 0 && t == a.coll_time) {
+      const int j = a.partner;
+      if (p_[j].count != a.partner_count) {
         ++stats_.invalid_events;
         predict(i);
-        heap_update(i);
         continue;
       }
-      const int j = e.partner;
       collide(i, j);
       predict(i);
-      heap_update(i);
       predict(j);
-      heap_update(j);
-      if (4 * ++since_check_ >= disks_.size()) {  // energy check every N/4 collisions
-        since_check_ = 0;
-        double u2 = 0;
-        for (const auto& d : disks_) u2 += d.ux * d.ux + d.uy * d.uy;
-        if (0.5 * u2 / disks_.size() < 0.25 * energy_ref_) rescale();
-      }
+      if (u2_ < threshold) rescale();
     } else {
-      cross_cell(i);
-      predict(i);
-      heap_update(i);
+      int dx, dy;
+      cross_cell(i, dx, dy);
+      predict_after_crossing(i, dx, dy);
     }
   }
-  return true;
+  return RunStop::kCollisions;
 }
 
 std::size_t Engine::memory_bytes() const {
-  return disks_.capacity() * sizeof(Disk) + events_.capacity() * sizeof(Event) +
-         counts_.capacity() * sizeof(std::uint64_t) +
-         (cell_head_.capacity() + next_.capacity() + prev_.capacity() + cell_idx_.capacity() +
-          heap_pos_.capacity()) *
-             sizeof(int) +
-         heap_.capacity() * sizeof(HeapEntry);
+  return p_.capacity() * sizeof(Particle) + id_.capacity() * sizeof(int) +
+         cells_.capacity() * sizeof(Cell) + queue_.memory_bytes();
 }
 
 double Engine::physical_time() const {
@@ -309,16 +404,14 @@ double Engine::physical_time() const {
 }
 
 double Engine::energy_per_particle() const {
-  double u2 = 0;
-  for (const auto& d : disks_) u2 += d.ux * d.ux + d.uy * d.uy;
-  return 0.5 * mass_ * scale_ * scale_ * u2 / disks_.size();
+  return 0.5 * mass_ * scale_ * scale_ * scaled_energy_sum() / p_.size();
 }
 
 void Engine::total_momentum(double& px, double& py) const {
   px = py = 0;
-  for (const auto& d : disks_) {
-    px += d.ux;
-    py += d.uy;
+  for (const auto& a : p_) {
+    px += a.ux;
+    py += a.uy;
   }
   px *= mass_ * scale_;
   py *= mass_ * scale_;
@@ -326,58 +419,19 @@ void Engine::total_momentum(double& px, double& py) const {
 
 double Engine::min_separation() const {
   double best = INFINITY;
-  for (int i = 0; i < static_cast<int>(disks_.size()); ++i) {
-    const int c = cell_idx_[i], cx = c % m_, cy = c / m_;
+  for (int i = 0; i < static_cast<int>(p_.size()); ++i) {
+    const int cx = p_[i].cx, cy = p_[i].cy;
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx)
-        for (int j = cell_head_[((cy + dy + m_) % m_) * m_ + (cx + dx + m_) % m_]; j >= 0;
-             j = next_[j]) {
+        for (const int j : cells_[cell_index(wrap(cx + dx), wrap(cy + dy))]) {
+          if (j < 0) break;
           if (j <= i) continue;
-          double rx = disks_[j].x - disks_[i].x, ry = disks_[j].y - disks_[i].y;
+          double rx = p_[j].x - p_[i].x, ry = p_[j].y - p_[i].y;
           minimum_image(rx, ry);
           best = std::min(best, std::sqrt(rx * rx + ry * ry) / sigma_);
         }
   }
   return best;
-}
-
-// --- indexed binary min-heap of (event time, disk); the time is stored in the heap entry
-// itself, so that sifting reads contiguous memory (profiled: the indirection through
-// events_ made the sift the largest cost at N = 1e5) ------------------------------------------
-void Engine::heap_update(int i) {
-  const int pos = heap_pos_[i];
-  heap_[pos].time = events_[i].time;
-  heap_up(pos);
-  heap_down(heap_pos_[i]);
-}
-
-void Engine::heap_up(int pos) {
-  const HeapEntry entry = heap_[pos];
-  while (pos > 0) {
-    const int parent = (pos - 1) / 2;
-    if (heap_[parent].time <= entry.time) break;
-    heap_[pos] = heap_[parent];
-    heap_pos_[heap_[pos].id] = pos;
-    pos = parent;
-  }
-  heap_[pos] = entry;
-  heap_pos_[entry.id] = pos;
-}
-
-void Engine::heap_down(int pos) {
-  const int n = static_cast<int>(heap_.size());
-  const HeapEntry entry = heap_[pos];
-  while (true) {
-    int child = 2 * pos + 1;
-    if (child >= n) break;
-    if (child + 1 < n && heap_[child + 1].time < heap_[child].time) ++child;
-    if (heap_[child].time >= entry.time) break;
-    heap_[pos] = heap_[child];
-    heap_pos_[heap_[pos].id] = pos;
-    pos = child;
-  }
-  heap_[pos] = entry;
-  heap_pos_[entry.id] = pos;
 }
 
 std::vector<Disk> initial_disks(std::size_t n, double box_side, double sigma, double T0,

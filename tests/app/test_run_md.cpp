@@ -66,6 +66,23 @@ TEST_CASE("md run resumed from a checkpoint reproduces the uninterrupted run exa
   fs::remove_all(b);
 }
 
+TEST_CASE("md run ending by physical time stops at that time exactly", "[md]") {
+  const fs::path a = fs::temp_directory_path() / "viscogas-test-md-time";
+  fs::remove_all(a);
+  // t = 3 (units of sigma sqrt(m/T0)) is ~ 5 collisions per particle at phi = 0.2: the end
+  // falls between two series rows and between two events.
+  const auto c = cases::load_case("md-quick", {"gas.N=1000", "md.end.unit=\"time\"",
+                                               "md.end.value=3.0", "output.snapshots=[0.0]"});
+  app::run_case(c, {a, false, true, "test"});
+  const auto t = read_series(a / "results.h5", "time");
+  REQUIRE(t.size() >= 2);
+  CHECK_THAT(t.back(), Catch::Matchers::WithinRel(3.0, 1e-12));
+  CHECK(t[t.size() - 2] < 3.0);
+  std::ifstream ia(a / "summary.json");
+  CHECK(nlohmann::json::parse(ia)["status"] == "completed");
+  fs::remove_all(a);
+}
+
 TEST_CASE("md coarse-grained fields: density averages to 1, flow plus thermal energy is E",
           "[md]") {
   const fs::path a = fs::temp_directory_path() / "viscogas-test-md-fields";

@@ -5,28 +5,36 @@
 //     v_i' = v_i - ((1 + eps)/2) ((v_i - v_j).e) e,   v_j' = v_j + ((1 + eps)/2) ((v_i - v_j).e) e,
 // eps = eps(g_physical) from the case's collision model (physics::CollisionModel).
 //
-// Algorithm: cell lists (cells at least sigma wide) and one predicted event per particle
-// (its earliest collision or cell crossing), kept in an indexed binary min-heap; a
-// prediction involving partner j is valid only if j's collision counter is unchanged
-// (lazy invalidation); particles are advanced only when they take part in an event
-// (each carries its own time). Rapaport, "The Art of Molecular Dynamics Simulation",
-// ch. 14; Marin et al., J. Comput. Phys. 109, 306 (1993) (complete binary tree).
+// Algorithm (docs/md.md): cell lists with cells at least sigma wide, stored as fixed
+// arrays of at most 4 disks (no more non-overlapping disk centres fit in a square narrower
+// than sqrt(2) sigma); one predicted event per disk, its earliest collision or cell
+// crossing, in the O(1) calendar queue of Paul, J. Comput. Phys. 221, 615 (2007)
+// (event_calendar.hpp); a predicted collision with partner j is valid only if j's collision
+// counter is unchanged (lazy invalidation); after a cell crossing the disk keeps its
+// predicted collision and looks only at the three cells that came into its 3x3
+// neighbourhood (Rapaport, "The Art of Molecular Dynamics Simulation", ch. 14); disks are
+// advanced only when they take part in an event (each carries its own time). Disks are
+// stored in cell order, re-sorted at every resync(), so that neighbours are close in
+// memory; ids (the order of the initial state, of snapshots and checkpoints) are kept.
 //
 // Keeping numbers O(1) over 27 decades of cooling: the engine integrates scaled velocities
-// u = v / S. When the scaled energy falls below 1/4 of its initial value (checked every N/4
-// collisions), all particles are brought to the current time, u is doubled and S halved
-// (exact in binary) until it is back above, and the epoch clock is reset to 0; the
+// u = v / S. When the scaled energy (kept up to date collision by collision) falls below
+// 1/4 of its initial value, all disks are brought to the current time, u is doubled and S
+// halved (exact in binary) until it is back above, and the epoch clock is reset to 0; the
 // physical time is the sum over epochs of (epoch time)/S. eps is evaluated at the physical
 // speed S g. So neither velocities nor the clock the events are scheduled on leave O(1).
 // Overlaps: a pair found overlapping and approaching (round-off) collides at once.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
+#include <viscogas/md/event_calendar.hpp>
 #include <viscogas/physics/collision_model.hpp>
 
 namespace viscogas::md {
 
+// A disk as the engine's users see it (initial state, snapshots, checkpoints).
 struct Disk {
   double x, y;    // position at the disk's own time t
   double ux, uy;  // scaled velocity (physical velocity = S u)
@@ -42,13 +50,19 @@ struct MdStats {
 };
 
 // Everything that determines the future of a run right after Engine::resync(): a
-// checkpoint. Restoring it and continuing reproduces the uninterrupted run exactly.
+// checkpoint. Restoring it and continuing reproduces the uninterrupted run exactly. Disks
+// and counts are in id order.
 struct EngineState {
   std::vector<Disk> disks;
   std::vector<std::uint64_t> counts;
   double scale = 1.0, time_before = 0.0, energy_ref = 1.0;
-  std::uint64_t since_check = 0;
   MdStats stats;
+};
+
+enum class RunStop {
+  kCollisions,  // the requested number of collisions happened
+  kTime,        // physical time t_max reached
+  kNoEvents,    // nothing will ever happen in the box (every disk at rest)
 };
 
 class Engine {
@@ -63,14 +77,17 @@ class Engine {
   // checkpoint taken there repeats the uninterrupted one bit for bit.
   void resync();
   EngineState state() const;
-  // Processes events until `collisions` more binary collisions have happened (or physical
-  // time `t_max` is reached); returns false if the box has no events left.
-  bool run(std::uint64_t collisions, double t_max = INFINITY);
+  // Processes events until `collisions` more binary collisions have happened, or until
+  // physical time t_max: then the clock is set to t_max exactly (no event at or after it is
+  // processed; disks reach it at the next synchronise() or resync()).
+  RunStop run(std::uint64_t collisions, double t_max = INFINITY);
   // Brings every disk to the current time (positions then valid for all).
   void synchronise();
 
-  std::size_t size() const { return disks_.size(); }
-  const std::vector<Disk>& disks() const { return disks_; }
+  std::size_t size() const { return p_.size(); }
+  // The disks in id order (a copy; positions at each disk's own time: call after
+  // synchronise() or resync() for a snapshot at one time).
+  std::vector<Disk> disks() const;
   double velocity_scale() const { return scale_; }
   double physical_time() const;
   double energy_per_particle() const;                 // (1/2N) sum m v^2, physical
@@ -86,46 +103,52 @@ class Engine {
   std::size_t memory_bytes() const;
 
  private:
-  struct Event {
-    double time = INFINITY;
-    int partner = -1;  // >= 0: collision with this disk; -1: cell crossing; -2: none
-    std::uint64_t partner_count = 0;
+  // One disk as the engine keeps it: 64 bytes, one cache line, so that an event touches
+  // one line per disk.
+  struct alignas(64) Particle {
+    double x, y, ux, uy, t;       // as in Disk
+    double coll_time;             // predicted collision (epoch time), INFINITY if none
+    std::uint32_t count;          // collisions so far (validity of predictions)
+    std::int16_t cx, cy;          // cell (column, row): index cy * m + cx
+    std::int32_t partner;         // predicted collision partner, -1 if none
+    std::uint32_t partner_count;  // the partner's count when it was predicted
   };
+  static constexpr int kCellCapacity = 4;
+  using Cell = std::array<std::int32_t, kCellCapacity>;  // disks, then -1
+
+  void rebuild();
+  void find_collision(int i);
   void predict(int i);
-  void advance(int i, double t);
+  void predict_after_crossing(int i, int dx, int dy);
+  void scan_cells(int i, const int* cells, int ncells, double xi, double yi, Particle& best) const;
+  double crossing_time(const Particle& a) const;
+  void advance(Particle& a) const;
   void collide(int i, int j);
-  void cross_cell(int i);
+  void cross_cell(int i, int& dx, int& dy);
   void rescale();
-  void setup_cells_and_events();
-  void rebuild_heap();
   int cell_of(double x, double y) const;
+  int cell_index(int cx, int cy) const { return cy * m_ + cx; }
+  int cell_of(const Particle& a) const { return a.cy * m_ + a.cx; }
+  int wrap(int c) const { return c < 0 ? c + m_ : (c >= m_ ? c - m_ : c); }  // periodic
   void minimum_image(double& rx, double& ry) const;
   void cell_insert(int i, int c);
-  void cell_remove(int i);
-  // Indexed min-heap of disks by event time.
-  void heap_update(int i);
-  void heap_up(int pos);
-  void heap_down(int pos);
+  void cell_remove(int i, int c);
+  void schedule(int i) { queue_.update(i, std::min(p_[i].coll_time, crossing_time(p_[i]))); }
+  double scaled_energy_sum() const;
 
   double L_, sigma_, mass_;
   const physics::CollisionModel& model_;
-  std::vector<Disk> disks_;
-  std::vector<Event> events_;
-  std::vector<std::uint64_t> counts_;  // collisions of each disk (validity of predictions)
-  int m_;                              // cells per side
+  std::vector<Particle> p_;  // in cell order as of the last resync()
+  std::vector<int> id_;      // id of p_[k]
+  int m_;                    // cells per side
   double cell_;
-  std::vector<int> cell_head_, next_, prev_, cell_idx_;
-  struct HeapEntry {
-    double time;
-    int id;
-  };
-  std::vector<HeapEntry> heap_;
-  std::vector<int> heap_pos_;
+  std::vector<Cell> cells_;
+  EventCalendar queue_;
   double now_ = 0.0;          // epoch time
   double scale_ = 1.0;        // S
   double time_before_ = 0.0;  // physical time of completed epochs
   double energy_ref_;  // initial scaled energy: the scaled energy stays within ~[0.2, 1] of it
-  std::uint64_t since_check_ = 0;  // collisions since the last energy check
+  double u2_ = 0.0;    // sum of u^2, updated at each collision, recomputed at each rebuild
   MdStats stats_;
 };
 

@@ -1,0 +1,31 @@
+#pragma once
+// Progress reports of long runs on stderr. On a terminal, one line rewritten about every
+// second; otherwise (stderr sent to a log file, a batch job) one full line every minute, so
+// that a background run's log shows how far it got. --quiet turns both off.
+#include <chrono>
+#include <string>
+
+namespace viscogas::app {
+
+class Progress {
+ public:
+  explicit Progress(bool quiet);
+  // Whether a report is due now (cheap: call it as often as you like).
+  bool due() const;
+  // Prints a report; `fraction` in [0, 1] is how much of the run is done, for the time left
+  // (estimated from the progress made since the previous report).
+  void report(const std::string& text, double fraction);
+  // Ends the terminal line, if one was being rewritten.
+  void finish();
+
+ private:
+  using clock = std::chrono::steady_clock;
+  bool on_, tty_, printed_ = false;
+  clock::time_point start_, last_;
+  double last_fraction_ = 0.0, rate_ = 0.0;
+};
+
+// "42s", "3m07s", "2h15m"; "?" if not finite.
+std::string duration_text(double seconds);
+
+}  // namespace viscogas::app

@@ -1,0 +1,67 @@
+#pragma once
+// The event queue of the md engine: a calendar (bucket) queue with O(1) insert, erase and
+// pop, after G. Paul, "A complexity O(1) priority queue for event driven molecular dynamics
+// simulations", J. Comput. Phys. 221, 615 (2007).
+//
+// Each of n items (disks) has at most one time. Time is cut into buckets of width w; bucket
+// b = floor(t / w) holds the items whose time falls in [b w, (b + 1) w), as a doubly linked
+// list. Only the `buckets` buckets from the current one on are kept as lists (a ring);
+// items further in the future wait in an overflow list, which is scanned each time the
+// current bucket passes a multiple of `buckets` (an item inserted there lies at least
+// `buckets` buckets ahead, so it is moved in before its bucket becomes current). top()
+// scans the current bucket for its earliest item; with w set so that a bucket holds about
+// one to two items, that costs a few comparisons. Ties are broken by list order, which
+// depends only on the sequence of calls: the queue is deterministic.
+//
+// The owner must never insert a time earlier than the time of the last top() (events are
+// never scheduled in the past); such a time would be put into the current bucket.
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace viscogas::md {
+
+class EventCalendar {
+ public:
+  // Empties the queue for items 0..n-1; the current bucket is the one holding `now`.
+  void reset(int n, double now, double width, int buckets);
+  void insert(int i, double t);
+  void erase(int i);
+  void update(int i, double t) {
+    erase(i);
+    insert(i, t);
+  }
+  // The item with the earliest time (moving the current bucket forward as needed), or -1
+  // if no item has a finite time. It stays queued until pop() or update().
+  int top();
+  // Removes the item top() returned.
+  void pop() { erase(top_); }
+  double time(int i) const { return node_[i].time; }
+  double width() const { return width_; }
+  std::size_t memory_bytes() const {
+    return node_.capacity() * sizeof(Node) + head_.capacity() * sizeof(int);
+  }
+
+ private:
+  struct Node {
+    double time;
+    int next;  // -1: last in its list
+    int prev;  // >= 0: previous item; < 0: first in list -prev - 1; kNotQueued: in no list
+  };
+  static constexpr int kNotQueued = -2147483647 - 1;
+  std::int64_t bucket_of(double t) const;
+  void link(int i, int list);
+  void unlink(int i);
+  void refill_from_overflow();
+  bool jump_to_overflow();
+
+  std::vector<Node> node_;
+  std::vector<int> head_;     // lists 0..buckets-1: the ring; list `buckets`: overflow
+  int buckets_ = 0;           // a power of two
+  std::int64_t current_ = 0;  // absolute index of the current bucket
+  int top_ = -1;              // what top() returned last
+  double width_ = 1.0, inv_width_ = 1.0;
+};
+
+}  // namespace viscogas::md
