@@ -24,14 +24,14 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Catch2 2 REQUIRED)
 
-# Version string: project version plus the git commit, fixed at configure time.
-execute_process(COMMAND git describe --always --dirty --abbrev=10
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE VISCOGAS_GIT
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT VISCOGAS_GIT)
-  set(VISCOGAS_GIT "unknown")
-endif()
-set(VISCOGAS_VERSION_STRING "${PROJECT_VERSION} (git ${VISCOGAS_GIT})")
+# Version string: project version plus the git commit, refreshed at every build
+# (cmake/git_version.cmake) into build/generated/viscogas_version.h.
+set(VISCOGAS_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/viscogas_version.h)
+add_custom_target(viscogas_version
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                          -DOUT=${VISCOGAS_VERSION_HEADER} -DVERSION=${PROJECT_VERSION}
+                          -P ${CMAKE_SOURCE_DIR}/cmake/git_version.cmake
+                  BYPRODUCTS ${VISCOGAS_VERSION_HEADER})
 
 # Designated initializers (the case schema) leave fields at their defaults on purpose.
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
@@ -73,7 +73,8 @@ viscogas_library(app src/app/run.cpp src/app/run_linear.cpp src/app/run_hydro.cp
                  src/app/bench_hydro.cpp src/app/bench_md.cpp)
 target_link_libraries(viscogas_app PUBLIC viscogas_cases viscogas_linear viscogas_hydro viscogas_md viscogas_io
                       nlohmann_json::nlohmann_json fmt::fmt)
-target_compile_definitions(viscogas_app PRIVATE VISCOGAS_VERSION_STRING="${VISCOGAS_VERSION_STRING}")
+add_dependencies(viscogas_app viscogas_version)
+target_include_directories(viscogas_app PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
 add_executable(viscogas src/cli/main.cpp)
 target_link_libraries(viscogas PRIVATE viscogas_app CLI11::CLI11)

@@ -1,4 +1,6 @@
 #include <viscogas/app/run.hpp>
+
+#include "viscogas_version.h"  // generated at build time: VISCOGAS_VERSION_STRING
 #include <viscogas/io/output_dir.hpp>
 
 namespace viscogas::app {
