@@ -12,8 +12,8 @@ namespace viscogas::app {
 int bench_md(bool quick) {
   using clock = std::chrono::steady_clock;
   fmt::print("viscogas {} bench md: hard disks, phi = 0.2, one core\n", version());
-  fmt::print("{:>8} {:>14} {:>16} {:>18} {:>16}\n", "N", "model", "collisions/s", "bytes/particle",
-             "stale fraction");
+  fmt::print("{:>8} {:>14} {:>16} {:>18} {:>16} {:>18}\n", "N", "model", "collisions/s",
+             "bytes/particle", "stale fraction", "crossings/coll.");
   physics::Gas gas;
   const physics::ElasticModel elastic;
   const physics::ViscoelasticModel visco(physics::ViscoelasticParams{});
@@ -23,16 +23,19 @@ int bench_md(bool quick) {
       const double L = gas.box_side(static_cast<double>(n));
       md::Engine e(L, 1.0, 1.0, *m, md::initial_disks(n, L, 1.0, 1.0, 1.0, 1));
       e.run(5 * n);  // melt the lattice: 10 collisions per particle
-      const auto c0 = e.stats().collisions, s0 = e.stats().invalid_events;
+      const auto c0 = e.stats().collisions, s0 = e.stats().invalid_events,
+                 x0 = e.stats().cell_crossings;
       const auto t0 = clock::now();
       for (int k = 0; k < (quick ? 2 : 10); ++k) {  // resynchronised every 10 collisions per
         e.run(10 * n / 2);                          // particle, as md runs with
         e.resync();                                 // md.series_interval = 10 are
       }
       const double secs = std::chrono::duration<double>(clock::now() - t0).count();
-      fmt::print("{:>8} {:>14} {:>16.3e} {:>18.0f} {:>16.3f}\n", n, m->name(),
-                 (e.stats().collisions - c0) / secs, static_cast<double>(e.memory_bytes()) / n,
-                 static_cast<double>(e.stats().invalid_events - s0) / (e.stats().collisions - c0));
+      const auto done = static_cast<double>(e.stats().collisions - c0);
+      fmt::print("{:>8} {:>14} {:>16.3e} {:>18.0f} {:>16.3f} {:>18.2f}\n", n, m->name(),
+                 done / secs, static_cast<double>(e.memory_bytes()) / n,
+                 static_cast<double>(e.stats().invalid_events - s0) / done,
+                 static_cast<double>(e.stats().cell_crossings - x0) / done);
     }
   }
   fmt::print("target (issue 4): 1.5e6 collisions/s at N = 1e5, at most 256 bytes per particle\n");
