@@ -17,25 +17,31 @@ int bench_md(bool quick) {
   physics::Gas gas;
   const physics::ElasticModel elastic;
   const physics::ViscoelasticModel visco(physics::ViscoelasticParams{});
+  // Collisions per second over `chunks` x 10 collisions per particle from where e is,
+  // resynchronised every 10 as md runs with md.series_interval = 10 are.
+  auto measure = [&](md::Engine& e, int chunks, const std::string& what) {
+    const auto n = e.size();
+    const auto c0 = e.stats().collisions, s0 = e.stats().invalid_events,
+               x0 = e.stats().cell_crossings;
+    const auto t0 = clock::now();
+    for (int k = 0; k < chunks; ++k) {
+      e.run(10 * n / 2);
+      e.resync();
+    }
+    const double secs = std::chrono::duration<double>(clock::now() - t0).count();
+    const auto done = static_cast<double>(e.stats().collisions - c0);
+    fmt::print("{:>8} {:>14} {:>16.3e} {:>18.0f} {:>16.3f} {:>18.2f}\n", n, what, done / secs,
+               static_cast<double>(e.memory_bytes()) / n,
+               static_cast<double>(e.stats().invalid_events - s0) / done,
+               static_cast<double>(e.stats().cell_crossings - x0) / done);
+  };
   for (std::size_t n : {std::size_t{10000}, std::size_t{100000}}) {
     for (const physics::CollisionModel* m : {static_cast<const physics::CollisionModel*>(&elastic),
                                              static_cast<const physics::CollisionModel*>(&visco)}) {
       const double L = gas.box_side(static_cast<double>(n));
       md::Engine e(L, 1.0, 1.0, *m, md::initial_disks(n, L, 1.0, 1.0, 1.0, 1));
       e.run(5 * n);  // melt the lattice: 10 collisions per particle
-      const auto c0 = e.stats().collisions, s0 = e.stats().invalid_events,
-                 x0 = e.stats().cell_crossings;
-      const auto t0 = clock::now();
-      for (int k = 0; k < (quick ? 2 : 10); ++k) {  // resynchronised every 10 collisions per
-        e.run(10 * n / 2);                          // particle, as md runs with
-        e.resync();                                 // md.series_interval = 10 are
-      }
-      const double secs = std::chrono::duration<double>(clock::now() - t0).count();
-      const auto done = static_cast<double>(e.stats().collisions - c0);
-      fmt::print("{:>8} {:>14} {:>16.3e} {:>18.0f} {:>16.3f} {:>18.2f}\n", n, m->name(),
-                 done / secs, static_cast<double>(e.memory_bytes()) / n,
-                 static_cast<double>(e.stats().invalid_events - s0) / done,
-                 static_cast<double>(e.stats().cell_crossings - x0) / done);
+      measure(e, quick ? 2 : 10, m->name());
     }
   }
   fmt::print("target (issue 4): 1.5e6 collisions/s at N = 1e5, at most 256 bytes per particle\n");
