@@ -3,17 +3,21 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <filesystem>
 #include <viscogas/app/bench.hpp>
 #include <viscogas/app/run.hpp>
+#include <viscogas/cases/case_physics.hpp>
 #include <viscogas/md/engine.hpp>
 
 namespace viscogas::app {
 
-int bench_md(bool quick) {
+int bench_md(bool quick, const std::string& checkpoint_dir) {
   using clock = std::chrono::steady_clock;
-  fmt::print("viscogas {} bench md: hard disks, phi = 0.2, one core\n", version());
-  fmt::print("{:>8} {:>14} {:>16} {:>18} {:>16} {:>18}\n", "N", "model", "collisions/s",
-             "bytes/particle", "stale fraction", "crossings/coll.");
+  fmt::print("viscogas {} bench md: hard disks, one core\n", version());
+  auto header = [] {
+    fmt::print("{:>8} {:>14} {:>16} {:>18} {:>16} {:>18}\n", "N", "model", "collisions/s",
+               "bytes/particle", "stale fraction", "crossings/coll.");
+  };
   physics::Gas gas;
   const physics::ElasticModel elastic;
   const physics::ViscoelasticModel visco(physics::ViscoelasticParams{});
@@ -35,6 +39,21 @@ int bench_md(bool quick) {
                static_cast<double>(e.stats().invalid_events - s0) / done,
                static_cast<double>(e.stats().cell_crossings - x0) / done);
   };
+  if (!checkpoint_dir.empty()) {
+    const auto c = cases::load_case((std::filesystem::path(checkpoint_dir) / "case.toml").string());
+    const auto case_gas = cases::make_gas(c);
+    const auto model = cases::make_collision_model(c);
+    const auto st = read_md_checkpoint(checkpoint_dir, c);
+    md::Engine e(case_gas.box_side(static_cast<double>(st.disks.size())), case_gas.sigma,
+                 case_gas.mass, *model, st);
+    fmt::print("from the checkpoint in {} at C = {:.6g} collisions per particle (phi = {}):\n",
+               checkpoint_dir, e.collisions_per_particle(), case_gas.phi);
+    header();
+    measure(e, quick ? 2 : 10, model->name());
+    return 0;
+  }
+  fmt::print("homogeneous gas, phi = 0.2, after 10 collisions per particle melting the lattice:\n");
+  header();
   for (std::size_t n : {std::size_t{10000}, std::size_t{100000}}) {
     for (const physics::CollisionModel* m : {static_cast<const physics::CollisionModel*>(&elastic),
                                              static_cast<const physics::CollisionModel*>(&visco)}) {

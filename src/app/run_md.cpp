@@ -173,6 +173,13 @@ void read_checkpoint(const std::filesystem::path& file, const std::string& case_
 
 }  // namespace
 
+md::EngineState read_md_checkpoint(const std::filesystem::path& dir, const cases::CaseDocument& c) {
+  md::EngineState st;
+  RunnerState rs;
+  read_checkpoint(dir / "checkpoint.bin", c.to_toml(), st, rs);
+  return st;
+}
+
 void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::OutputDir& od) {
   const auto wall0 = std::chrono::steady_clock::now();
   const physics::Gas gas = cases::make_gas(c);

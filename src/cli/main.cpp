@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::IsMember({"hydro", "md"}));
   bench->add_flag("--quick", bench_quick, "short measurements, skip full runs");
+  std::string bench_checkpoint;
+  bench->add_option("--checkpoint", bench_checkpoint,
+                    "md: measure from the checkpoint in this run directory instead");
   app.add_subcommand("keys",
                      "print every case key (type, default, range, meaning) as a Markdown table");
   for (auto* sc : {show, check, run}) {
@@ -58,7 +61,8 @@ int main(int argc, char** argv) {
   run->add_flag("--force", force, "replace an existing output directory");
   run->add_flag("--quiet", quiet, "no progress or report on stderr");
   std::string resume;
-  run->add_option("--resume", resume, "md: continue the run whose checkpoint is in DIR (same case and --set)");
+  run->add_option("--resume", resume,
+                  "md: continue the run whose checkpoint is in DIR (same case and --set)");
 
   try {
     app.parse(argc, argv);
@@ -74,7 +78,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("version")) {
       fmt::print("viscogas {}\n", viscogas::app::version());
     } else if (app.got_subcommand("bench")) {
-      return bench_what == "md" ? viscogas::app::bench_md(bench_quick) : viscogas::app::bench_hydro(bench_quick);
+      return bench_what == "md" ? viscogas::app::bench_md(bench_quick, bench_checkpoint)
+                                : viscogas::app::bench_hydro(bench_quick);
     } else if (app.got_subcommand("keys")) {
       fmt::print("{}", viscogas::cases::schema_markdown(viscogas::cases::case_schema()));
     } else if (app.got_subcommand("list")) {

@@ -1,6 +1,9 @@
 #pragma once
 // Benchmarks: print what they measure, assert nothing.
+#include <string>
 namespace viscogas::app {
 int bench_hydro(bool quick);
-int bench_md(bool quick);
+// Homogeneous gas at N = 1e4 and 1e5; with a checkpoint directory (of a `viscogas run` of
+// an md case) instead, the speed from that state on (e.g. the paper run's vortex phase).
+int bench_md(bool quick, const std::string& checkpoint_dir = "");
 }  // namespace viscogas::app

@@ -8,6 +8,7 @@
 #include <viscogas/hydro/simulation.hpp>
 #include <viscogas/io/hdf5_file.hpp>
 #include <viscogas/io/output_dir.hpp>
+#include <viscogas/md/engine.hpp>
 
 namespace viscogas::app {
 
@@ -38,6 +39,9 @@ struct Interrupted : std::runtime_error {
 void run_linear(const cases::CaseDocument& c, const RunOptions& opts, const io::OutputDir& out);
 void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::OutputDir& out);
 void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::OutputDir& out);
+// The engine state in DIR/checkpoint.bin of an md run of case c (CaseError if it is missing,
+// damaged, or made with another resolved case).
+md::EngineState read_md_checkpoint(const std::filesystem::path& dir, const cases::CaseDocument& c);
 
 // Everything a hydro case builds, in construction order (the right-hand side refers to
 // the transport and frame, which refer to the gas and collision model).

@@ -108,7 +108,8 @@ class Engine {
   struct alignas(64) Particle {
     double x, y, ux, uy, t;       // as in Disk
     double coll_time;             // predicted collision (epoch time), INFINITY if none
-    std::uint32_t count;          // collisions so far (validity of predictions)
+    std::uint32_t count;          // collisions so far (validity of predictions; 70 000 in
+                                  // the paper run, 32 bits last to 4e9)
     std::int16_t cx, cy;          // cell (column, row): index cy * m + cx
     std::int32_t partner;         // predicted collision partner, -1 if none
     std::uint32_t partner_count;  // the partner's count when it was predicted
