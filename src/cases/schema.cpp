@@ -16,6 +16,10 @@ std::string type_name(ValueType t) {
       return "boolean";
     case ValueType::kFloatArray:
       return "array of numbers";
+    case ValueType::kIntegerArray:
+      return "array of integers";
+    case ValueType::kStringArray:
+      return "array of strings";
   }
   return "?";
 }
