@@ -8,16 +8,19 @@
 namespace viscogas::app {
 
 Progress::Progress(bool quiet)
-    : on_(!quiet), tty_(isatty(STDERR_FILENO) != 0), start_(clock::now()), last_(start_) {}
+    : on_(!quiet), tty_(isatty(STDERR_FILENO) != 0), last_(clock::now()) {}
 
 bool Progress::due() const {
   return on_ && clock::now() - last_ > (tty_ ? std::chrono::seconds(1) : std::chrono::seconds(60));
 }
 
+double Progress::seconds_since_report() const {
+  return std::chrono::duration<double>(clock::now() - last_).count();
+}
+
 void Progress::report(const std::string& text, double fraction) {
   if (!on_) return;
-  const auto now = clock::now();
-  const double since = std::chrono::duration<double>(now - last_).count();
+  const double since = seconds_since_report();
   // Rate of progress, smoothed over the last few reports (runs slow down as the gas
   // clusters, so the rate since the start would promise too little time left).
   const double rate = since > 0 ? (fraction - last_fraction_) / since : 0.0;
@@ -27,7 +30,7 @@ void Progress::report(const std::string& text, double fraction) {
              duration_text(left), tty_ ? "   " : "\n");
   std::fflush(stderr);
   printed_ = true;
-  last_ = now;
+  last_ = clock::now();
   last_fraction_ = fraction;
 }
 

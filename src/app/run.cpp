@@ -1,7 +1,7 @@
 #include <viscogas/app/run.hpp>
+#include <viscogas/io/output_dir.hpp>
 
 #include "viscogas_version.h"  // generated at build time: VISCOGAS_VERSION_STRING
-#include <viscogas/io/output_dir.hpp>
 
 namespace viscogas::app {
 

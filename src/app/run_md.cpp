@@ -281,8 +281,7 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
     record();
   }
   Progress reporter(opts.quiet);
-  auto last_report = std::chrono::steady_clock::now();
-  auto coll_report = e.stats().collisions;
+  auto coll_report = e.stats().collisions;  // at the previous progress report
   const auto coll0 = e.stats().collisions;
   double next_ckpt =
       ckpt_interval > 0
@@ -315,15 +314,13 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
       next_ckpt += ckpt_interval;
     }
     if (reporter.due()) {
-      const auto now = std::chrono::steady_clock::now();
-      const double rate = static_cast<double>(e.stats().collisions - coll_report) /
-                          std::chrono::duration<double>(now - last_report).count();
+      const double rate =
+          static_cast<double>(e.stats().collisions - coll_report) / reporter.seconds_since_report();
       reporter.report(fmt::format("md {}: C = {:.6g} collisions/particle, E/E0 = {:.4g}, "
                                   "{:.3g} collisions/s",
                                   c.name(), e.collisions_per_particle(),
                                   e.energy_per_particle() / gas.T0, rate),
                       std::min(1.0, progress()));
-      last_report = now;
       coll_report = e.stats().collisions;
     }
   }

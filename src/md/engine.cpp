@@ -16,13 +16,7 @@ constexpr double kEventsPerBucket = 2.0;
 Engine::Engine(double box_side, double sigma, double mass, const physics::CollisionModel& model,
                std::vector<Disk> disks)
     : L_(box_side), sigma_(sigma), mass_(mass), model_(model) {
-  p_.resize(disks.size());
-  id_.resize(disks.size());
-  for (std::size_t k = 0; k < disks.size(); ++k) {
-    const auto& d = disks[k];
-    p_[k] = Particle{d.x, d.y, d.ux, d.uy, 0.0, INFINITY, 0, 0, 0, -1, 0};
-    id_[k] = static_cast<int>(k);
-  }
+  load(disks, std::vector<std::uint64_t>(disks.size(), 0));
   energy_ref_ = 0.5 * scaled_energy_sum() / p_.size();
   rebuild();
 }
@@ -32,19 +26,24 @@ Engine::Engine(double box_side, double sigma, double mass, const physics::Collis
     : L_(box_side), sigma_(sigma), mass_(mass), model_(model) {
   if (st.counts.size() != st.disks.size())
     throw std::invalid_argument("md: engine state with inconsistent sizes");
-  p_.resize(st.disks.size());
-  id_.resize(st.disks.size());
-  for (std::size_t k = 0; k < st.disks.size(); ++k) {
-    const auto& d = st.disks[k];
-    p_[k] = Particle{d.x, d.y, d.ux, d.uy, 0.0, INFINITY, static_cast<std::uint32_t>(st.counts[k]),
-                     0,   0,   -1,   0};
-    id_[k] = static_cast<int>(k);
-  }
+  load(st.disks, st.counts);
   scale_ = st.scale;
   time_before_ = st.time_before;
   energy_ref_ = st.energy_ref;
   stats_ = st.stats;
   rebuild();
+}
+
+// Disks (and their collision counts) in id order into p_; rebuild() then sorts them.
+void Engine::load(const std::vector<Disk>& disks, const std::vector<std::uint64_t>& counts) {
+  p_.resize(disks.size());
+  id_.resize(disks.size());
+  for (std::size_t k = 0; k < disks.size(); ++k) {
+    const auto& d = disks[k];
+    p_[k] = Particle{d.x, d.y, d.ux, d.uy, 0.0, INFINITY, static_cast<std::uint32_t>(counts[k]),
+                     0,   0,   -1,   0};
+    id_[k] = static_cast<int>(k);
+  }
 }
 
 EngineState Engine::state() const {
@@ -173,18 +172,19 @@ void Engine::advance(Particle& a) const {
   a.t = now_;
 }
 
+// Distances (at the disk's own time) from disk a to the walls of its cell it moves towards.
+void Engine::wall_distances(const Particle& a, double& rx, double& ry) const {
+  const double x_lo = a.cx * cell_, y_lo = a.cy * cell_;
+  rx = a.ux > 0 ? x_lo + cell_ - a.x : a.x - x_lo;
+  ry = a.uy > 0 ? y_lo + cell_ - a.y : a.y - y_lo;
+}
+
 // Epoch time at which disk a leaves its cell (never before now_), INFINITY at rest.
 double Engine::crossing_time(const Particle& a) const {
-  const double x_lo = a.cx * cell_, y_lo = a.cy * cell_;
-  double tx = INFINITY, ty = INFINITY;
-  if (a.ux > 0)
-    tx = (x_lo + cell_ - a.x) / a.ux;
-  else if (a.ux < 0)
-    tx = (x_lo - a.x) / a.ux;
-  if (a.uy > 0)
-    ty = (y_lo + cell_ - a.y) / a.uy;
-  else if (a.uy < 0)
-    ty = (y_lo - a.y) / a.uy;
+  double rx, ry;
+  wall_distances(a, rx, ry);
+  const double tx = a.ux != 0 ? rx / std::abs(a.ux) : INFINITY;
+  const double ty = a.uy != 0 ? ry / std::abs(a.uy) : INFINITY;
   return std::max(now_, a.t + std::min(tx, ty));
 }
 
@@ -306,9 +306,8 @@ void Engine::cross_cell(int i, int& dx, int& dy) {
   int cx = d.cx, cy = d.cy;
   // Which boundary: the one reached first, comparing the remaining distances over the
   // speeds, rx / |ux| <= ry / |uy|, multiplied out (either choice is right at a corner).
-  const double x_lo = cx * cell_, y_lo = cy * cell_;
-  const double rx = d.ux > 0 ? x_lo + cell_ - d.x : d.x - x_lo;
-  const double ry = d.uy > 0 ? y_lo + cell_ - d.y : d.y - y_lo;
+  double rx, ry;
+  wall_distances(d, rx, ry);
   dx = dy = 0;
   if (d.uy == 0 || (d.ux != 0 && rx * std::abs(d.uy) <= ry * std::abs(d.ux)))
     dx = d.ux > 0 ? 1 : -1;

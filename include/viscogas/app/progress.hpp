@@ -12,6 +12,8 @@ class Progress {
   explicit Progress(bool quiet);
   // Whether a report is due now (cheap: call it as often as you like).
   bool due() const;
+  // Seconds since the previous report (or since construction), e.g. for a rate over them.
+  double seconds_since_report() const;
   // Prints a report; `fraction` in [0, 1] is how much of the run is done, for the time left
   // (estimated from the progress made since the previous report).
   void report(const std::string& text, double fraction);
@@ -21,7 +23,7 @@ class Progress {
  private:
   using clock = std::chrono::steady_clock;
   bool on_, tty_, printed_ = false;
-  clock::time_point start_, last_;
+  clock::time_point last_;
   double last_fraction_ = 0.0, rate_ = 0.0;
 };
 

@@ -117,11 +117,13 @@ class Engine {
   static constexpr int kCellCapacity = 4;
   using Cell = std::array<std::int32_t, kCellCapacity>;  // disks, then -1
 
+  void load(const std::vector<Disk>& disks, const std::vector<std::uint64_t>& counts);
   void rebuild();
   void find_collision(int i);
   void predict(int i);
   void predict_after_crossing(int i, int dx, int dy);
   void scan_cells(int i, const int* cells, int ncells, double xi, double yi, Particle& best) const;
+  void wall_distances(const Particle& a, double& rx, double& ry) const;
   double crossing_time(const Particle& a) const;
   void advance(Particle& a) const;
   void collide(int i, int j);
