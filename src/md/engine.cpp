@@ -90,9 +90,11 @@ void Engine::rebuild() {
     a.x -= L_ * std::floor(a.x / L_);
     a.y -= L_ * std::floor(a.y / L_);
     a.t = 0.0;
-    const int c = cell_of(a.x, a.y);
-    a.cx = static_cast<std::int16_t>(c % m_);
-    a.cy = static_cast<std::int16_t>(c / m_);
+    int cx, cy;
+    cell_coords(a.x, a.y, cx, cy);
+    a.cx = static_cast<std::int16_t>(cx);
+    a.cy = static_cast<std::int16_t>(cy);
+    const int c = cell_index(cx, cy);
     key[k] = (static_cast<std::uint64_t>(c) << 32) | static_cast<std::uint32_t>(id_[k]);
   }
   std::vector<int> order(n);
@@ -141,14 +143,13 @@ void Engine::minimum_image(double& rx, double& ry) const {
     ry += L_;
 }
 
-int Engine::cell_of(double x, double y) const {
-  const int cx = std::min(m_ - 1, std::max(0, static_cast<int>(x / cell_)));
-  const int cy = std::min(m_ - 1, std::max(0, static_cast<int>(y / cell_)));
-  return cy * m_ + cx;
+void Engine::cell_coords(double x, double y, int& cx, int& cy) const {
+  cx = std::min(m_ - 1, std::max(0, static_cast<int>(x / cell_)));
+  cy = std::min(m_ - 1, std::max(0, static_cast<int>(y / cell_)));
 }
 
 void Engine::cell_insert(int i, int c) {
-  for (auto& slot : cells_[c])
+  for (auto& slot : cell(c))
     if (slot < 0) {
       slot = i;
       return;
@@ -157,13 +158,13 @@ void Engine::cell_insert(int i, int c) {
 }
 
 void Engine::cell_remove(int i, int c) {
-  auto& cell = cells_[c];
+  auto& slots = cell(c);
   int k = 0;
-  while (cell[k] != i) ++k;
+  while (slots[k] != i) ++k;
   int last = k;
-  while (last + 1 < kCellCapacity && cell[last + 1] >= 0) ++last;
-  cell[k] = cell[last];
-  cell[last] = -1;
+  while (last + 1 < kCellCapacity && slots[last + 1] >= 0) ++last;
+  slots[k] = slots[last];
+  slots[last] = -1;
 }
 
 void Engine::advance(Particle& a) const {
@@ -194,11 +195,11 @@ double Engine::crossing_time(const Particle& a) const {
 // (measured ~1.2x faster at N = 1e5 than reading cell by cell).
 void Engine::scan_cells(int i, const int* cells, int ncells, double xi, double yi,
                         Particle& best) const {
-  for (int k = 0; k < ncells; ++k) __builtin_prefetch(&cells_[cells[k]]);
+  for (int k = 0; k < ncells; ++k) __builtin_prefetch(&cell(cells[k]));
   int cand[9 * kCellCapacity];
   int n = 0;
   for (int k = 0; k < ncells; ++k) {  // (measured: faster than a branch-free gather)
-    const Cell& cl = cells_[cells[k]];
+    const Cell& cl = cell(cells[k]);
     for (int q = 0; q < kCellCapacity && cl[q] >= 0; ++q)
       if (cl[q] != i) cand[n++] = cl[q];
   }
@@ -241,10 +242,10 @@ void Engine::find_collision(int i) {
   const int x0 = wrap(a.cx - 1), x2 = wrap(a.cx + 1);
   int cells[9], k = 0;
   for (int dy = -1; dy <= 1; ++dy) {
-    const int row = wrap(a.cy + dy) * m_;
-    cells[k++] = row + x0;
-    cells[k++] = row + a.cx;
-    cells[k++] = row + x2;
+    const int row = wrap(a.cy + dy);
+    cells[k++] = cell_index(x0, row);
+    cells[k++] = cell_index(a.cx, row);
+    cells[k++] = cell_index(x2, row);
   }
   scan_cells(i, cells, 9, xi, yi, a);
 }
@@ -298,21 +299,26 @@ void Engine::collide(int i, int j) {
   ++stats_.collisions;
 }
 
+// The step (dx, dy) to the cell that disk a enters next: through the wall it reaches first,
+// comparing the remaining distances over the speeds, rx / |ux| <= ry / |uy|, multiplied out
+// (either choice is right at a corner). The same at any time before the crossing.
+void Engine::crossing_direction(const Particle& a, int& dx, int& dy) const {
+  double rx, ry;
+  wall_distances(a, rx, ry);
+  dx = dy = 0;
+  if (a.uy == 0 || (a.ux != 0 && rx * std::abs(a.uy) <= ry * std::abs(a.ux)))
+    dx = a.ux > 0 ? 1 : -1;
+  else
+    dy = a.uy > 0 ? 1 : -1;
+}
+
 // Moves disk i (leaving its cell now) into the neighbouring cell; (dx, dy) is the step.
 void Engine::cross_cell(int i, int& dx, int& dy) {
   auto& d = p_[i];
   advance(d);
   const int c = cell_of(d);
   int cx = d.cx, cy = d.cy;
-  // Which boundary: the one reached first, comparing the remaining distances over the
-  // speeds, rx / |ux| <= ry / |uy|, multiplied out (either choice is right at a corner).
-  double rx, ry;
-  wall_distances(d, rx, ry);
-  dx = dy = 0;
-  if (d.uy == 0 || (d.ux != 0 && rx * std::abs(d.uy) <= ry * std::abs(d.ux)))
-    dx = d.ux > 0 ? 1 : -1;
-  else
-    dy = d.uy > 0 ? 1 : -1;
+  crossing_direction(d, dx, dy);
   cx += dx;
   cy += dy;
   if (cx == m_) {
@@ -336,6 +342,34 @@ void Engine::cross_cell(int i, int& dx, int& dy) {
   d.cy = static_cast<std::int16_t>(cy);
   cell_insert(i, cell_index(cx, cy));
   ++stats_.cell_crossings;
+}
+
+// Asks for what the next event of disk i will read, ahead of its use: for a collision the
+// partner and the 3x3 cells around i, for a cell crossing the cell it leaves, the one it
+// enters and the three cells that come into its neighbourhood.
+void Engine::prefetch_event(int i) const {
+  const auto& a = p_[i];
+  if (queue_.time(i) == a.coll_time) {
+    if (a.partner >= 0) __builtin_prefetch(&p_[a.partner]);
+    const int x0 = wrap(a.cx - 1), x2 = wrap(a.cx + 1);
+    for (int dy = -1; dy <= 1; ++dy) {
+      const int row = wrap(a.cy + dy);
+      __builtin_prefetch(&cell(cell_index(x0, row)));
+      __builtin_prefetch(&cell(cell_index(x2, row)));
+    }
+    return;
+  }
+  int dx, dy;
+  crossing_direction(a, dx, dy);
+  __builtin_prefetch(&cell(cell_of(a)));
+  __builtin_prefetch(&cell(cell_index(wrap(a.cx + dx), wrap(a.cy + dy))));
+  if (dx != 0) {
+    const int col = wrap(a.cx + 2 * dx);
+    for (int k = -1; k <= 1; ++k) __builtin_prefetch(&cell(cell_index(col, wrap(a.cy + k))));
+  } else {
+    const int row = wrap(a.cy + 2 * dy);
+    for (int k = -1; k <= 1; ++k) __builtin_prefetch(&cell(cell_index(wrap(a.cx + k), row)));
+  }
 }
 
 void Engine::synchronise() {
@@ -371,6 +405,11 @@ RunStop Engine::run(std::uint64_t collisions, double t_max) {
       return RunStop::kTime;
     }
     queue_.pop();
+    // Software pipeline: the disk of the likely next event is fetched while this one is
+    // processed, and its cells once it has arrived (at N = 1e5 an event is mostly waiting for
+    // memory, each step needing the one before).
+    const int next = queue_.next_hint();
+    if (next >= 0) __builtin_prefetch(&p_[next]);
     now_ = t;
     auto& a = p_[i];
     if (a.partner >= 0 && t == a.coll_time) {
@@ -389,6 +428,7 @@ RunStop Engine::run(std::uint64_t collisions, double t_max) {
       cross_cell(i, dx, dy);
       predict_after_crossing(i, dx, dy);
     }
+    if (next >= 0) prefetch_event(next);
   }
   return RunStop::kCollisions;
 }
@@ -422,7 +462,7 @@ double Engine::min_separation() const {
     const int cx = p_[i].cx, cy = p_[i].cy;
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx)
-        for (const int j : cells_[cell_index(wrap(cx + dx), wrap(cy + dy))]) {
+        for (const int j : cell(cell_index(wrap(cx + dx), wrap(cy + dy)))) {
           if (j < 0) break;
           if (j <= i) continue;
           double rx = p_[j].x - p_[i].x, ry = p_[j].y - p_[i].y;

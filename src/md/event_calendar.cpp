@@ -84,13 +84,22 @@ int EventCalendar::top() {
   while (true) {
     int i = head_[current_ & mask];
     if (i >= 0) {
-      int best = i;
-      double best_time = node_[i].time;
-      for (i = node_[i].next; i >= 0; i = node_[i].next)
-        if (node_[i].time < best_time) {
+      int best = i, second = -1;
+      double best_time = node_[i].time, second_time = INFINITY;
+      for (i = node_[i].next; i >= 0; i = node_[i].next) {
+        const double t = node_[i].time;
+        if (t < best_time) {
+          second = best;
+          second_time = best_time;
           best = i;
-          best_time = node_[i].time;
+          best_time = t;
+        } else if (t < second_time) {
+          second = i;
+          second_time = t;
         }
+      }
+      // The runner-up, or else the first item of the next bucket: likely the next top().
+      next_ = second >= 0 ? second : head_[(current_ + 1) & mask];
       return top_ = best;
     }
     if (++empty > buckets_) {  // a whole turn without an item: the ring is empty

@@ -129,9 +129,13 @@ class Engine {
   void collide(int i, int j);
   void cross_cell(int i, int& dx, int& dy);
   void rescale();
-  int cell_of(double x, double y) const;
+  void prefetch_event(int i) const;
+  void crossing_direction(const Particle& a, int& dx, int& dy) const;
+  void cell_coords(double x, double y, int& cx, int& cy) const;
   int cell_index(int cx, int cy) const { return cy * m_ + cx; }
-  int cell_of(const Particle& a) const { return a.cy * m_ + a.cx; }
+  int cell_of(const Particle& a) const { return cell_index(a.cx, a.cy); }
+  Cell& cell(int c) { return cells_[c]; }
+  const Cell& cell(int c) const { return cells_[c]; }
   int wrap(int c) const { return c < 0 ? c + m_ : (c >= m_ ? c - m_ : c); }  // periodic
   void minimum_image(double& rx, double& ry) const;
   void cell_insert(int i, int c);
@@ -145,7 +149,7 @@ class Engine {
   std::vector<int> id_;      // id of p_[k]
   int m_;                    // cells per side
   double cell_;
-  std::vector<Cell> cells_;
+  std::vector<Cell> cells_;  // row by row: cell(cell_index(cx, cy))
   EventCalendar queue_;
   double now_ = 0.0;          // epoch time
   double scale_ = 1.0;        // S

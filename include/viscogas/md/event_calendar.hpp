@@ -35,6 +35,9 @@ class EventCalendar {
   // The item with the earliest time (moving the current bucket forward as needed), or -1
   // if no item has a finite time. It stays queued until pop() or update().
   int top();
+  // A guess at the item the next top() returns (the runner-up of the last top(), else the
+  // first item of the following bucket; -1 if none), for prefetching its data.
+  int next_hint() const { return next_; }
   // Removes the item top() returned.
   void pop() { erase(top_); }
   double time(int i) const { return node_[i].time; }
@@ -61,6 +64,7 @@ class EventCalendar {
   int buckets_ = 0;           // a power of two
   std::int64_t current_ = 0;  // absolute index of the current bucket
   int top_ = -1;              // what top() returned last
+  int next_ = -1;             // next_hint()
   double width_ = 1.0, inv_width_ = 1.0;
 };
 
