@@ -1,3 +1,5 @@
+#include <emmintrin.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -196,12 +198,16 @@ double Engine::crossing_time(const Particle& a) const {
 void Engine::scan_cells(int i, const int* cells, int ncells, double xi, double yi,
                         Particle& best) const {
   for (int k = 0; k < ncells; ++k) __builtin_prefetch(&cell(cells[k]));
-  int cand[9 * kCellCapacity];
+  // Gather: each cell's 4 slots (its disks, then -1) are copied whole, 16 bytes, and the
+  // count advances by the number of disks, read off the sign bits (SSE2, baseline x86-64).
+  static_assert(sizeof(Cell) == 16);
+  static constexpr std::int8_t kDisks[16] = {4, 0, 0, 0, 0, 0, 0, 0, 3, 0, 0, 0, 2, 0, 1, 0};
+  alignas(16) int cand[9 * kCellCapacity];
   int n = 0;
-  for (int k = 0; k < ncells; ++k) {  // (measured: faster than a branch-free gather)
-    const Cell& cl = cell(cells[k]);
-    for (int q = 0; q < kCellCapacity && cl[q] >= 0; ++q)
-      if (cl[q] != i) cand[n++] = cl[q];
+  for (int k = 0; k < ncells; ++k) {
+    const __m128i slots = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cell(cells[k]).data()));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(cand + n), slots);
+    n += kDisks[_mm_movemask_ps(_mm_castsi128_ps(slots))];
   }
   for (int k = 0; k < n; ++k) __builtin_prefetch(&p_[cand[k]]);
   const auto& a = p_[i];
@@ -210,6 +216,7 @@ void Engine::scan_cells(int i, const int* cells, int ncells, double xi, double y
   const bool interior = a.cx >= 2 && a.cx < m_ - 2 && a.cy >= 2 && a.cy < m_ - 2;
   for (int k = 0; k < n; ++k) {
     const int j = cand[k];
+    if (j == i) continue;
     const auto& b = p_[j];
     double rx = b.x + b.ux * (now_ - b.t) - xi, ry = b.y + b.uy * (now_ - b.t) - yi;
     if (!interior) minimum_image(rx, ry);
