@@ -150,21 +150,33 @@ void Engine::cell_coords(double x, double y, int& cx, int& cy) const {
   cy = std::min(m_ - 1, std::max(0, static_cast<int>(y / cell_)));
 }
 
+// A cell's 4 slots hold its disks first, then -1: the sign bits of the slots (SSE2,
+// baseline x86-64) give the number of disks without a data-dependent branch, which
+// the varying occupancy would mispredict.
+namespace {
+__m128i load_slots(const std::array<std::int32_t, 4>& cell) {
+  return _mm_loadu_si128(reinterpret_cast<const __m128i*>(cell.data()));
+}
+int disks_in(__m128i slots) {
+  static constexpr std::int8_t kDisks[16] = {4, 0, 0, 0, 0, 0, 0, 0, 3, 0, 0, 0, 2, 0, 1, 0};
+  return kDisks[_mm_movemask_ps(_mm_castsi128_ps(slots))];
+}
+}  // namespace
+
 void Engine::cell_insert(int i, int c) {
-  for (auto& slot : cell(c))
-    if (slot < 0) {
-      slot = i;
-      return;
-    }
-  throw std::logic_error("md: more than 4 disks in one cell, so disks overlap");
+  auto& slots = cell(c);
+  const int n = disks_in(load_slots(slots));
+  if (n == kCellCapacity)
+    throw std::logic_error("md: more than 4 disks in one cell, so disks overlap");
+  slots[n] = i;
 }
 
 void Engine::cell_remove(int i, int c) {
   auto& slots = cell(c);
-  int k = 0;
-  while (slots[k] != i) ++k;
-  int last = k;
-  while (last + 1 < kCellCapacity && slots[last + 1] >= 0) ++last;
+  const __m128i v = load_slots(slots);
+  const int last = disks_in(v) - 1;
+  const int k =
+      __builtin_ctz(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(v, _mm_set1_epi32(i)))));
   slots[k] = slots[last];
   slots[last] = -1;
 }
@@ -177,9 +189,11 @@ void Engine::advance(Particle& a) const {
 
 // Distances (at the disk's own time) from disk a to the walls of its cell it moves towards.
 void Engine::wall_distances(const Particle& a, double& rx, double& ry) const {
-  const double x_lo = a.cx * cell_, y_lo = a.cy * cell_;
-  rx = a.ux > 0 ? x_lo + cell_ - a.x : a.x - x_lo;
-  ry = a.uy > 0 ? y_lo + cell_ - a.y : a.y - y_lo;
+  // Without branches (the signs of the velocity components are random, a branch on them
+  // mispredicts half the time): the wall is cx + 1 (moving up) or cx (moving down) cell
+  // widths from 0, and multiplying by the sign of the velocity is exact.
+  rx = std::copysign(1.0, a.ux) * ((a.cx + (a.ux > 0)) * cell_ - a.x);
+  ry = std::copysign(1.0, a.uy) * ((a.cy + (a.uy > 0)) * cell_ - a.y);
 }
 
 // Epoch time at which disk a leaves its cell (never before now_), INFINITY at rest.
@@ -198,16 +212,14 @@ double Engine::crossing_time(const Particle& a) const {
 void Engine::scan_cells(int i, const int* cells, int ncells, double xi, double yi,
                         Particle& best) const {
   for (int k = 0; k < ncells; ++k) __builtin_prefetch(&cell(cells[k]));
-  // Gather: each cell's 4 slots (its disks, then -1) are copied whole, 16 bytes, and the
-  // count advances by the number of disks, read off the sign bits (SSE2, baseline x86-64).
-  static_assert(sizeof(Cell) == 16);
-  static constexpr std::int8_t kDisks[16] = {4, 0, 0, 0, 0, 0, 0, 0, 3, 0, 0, 0, 2, 0, 1, 0};
+  // Gather: each cell's 4 slots are copied whole, 16 bytes, and the count advances by the
+  // number of its disks.
   alignas(16) int cand[9 * kCellCapacity];
   int n = 0;
   for (int k = 0; k < ncells; ++k) {
-    const __m128i slots = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cell(cells[k]).data()));
+    const __m128i slots = load_slots(cell(cells[k]));
     _mm_storeu_si128(reinterpret_cast<__m128i*>(cand + n), slots);
-    n += kDisks[_mm_movemask_ps(_mm_castsi128_ps(slots))];
+    n += disks_in(slots);
   }
   for (int k = 0; k < n; ++k) __builtin_prefetch(&p_[cand[k]]);
   const auto& a = p_[i];
@@ -312,11 +324,11 @@ void Engine::collide(int i, int j) {
 void Engine::crossing_direction(const Particle& a, int& dx, int& dy) const {
   double rx, ry;
   wall_distances(a, rx, ry);
-  dx = dy = 0;
-  if (a.uy == 0 || (a.ux != 0 && rx * std::abs(a.uy) <= ry * std::abs(a.ux)))
-    dx = a.ux > 0 ? 1 : -1;
-  else
-    dy = a.uy > 0 ? 1 : -1;
+  // (Bitwise | and &: evaluated whole, without branches.)
+  const bool along_x = (a.uy == 0) | ((a.ux != 0) & (rx * std::abs(a.uy) <= ry * std::abs(a.ux)));
+  const int sx = a.ux > 0 ? 1 : -1, sy = a.uy > 0 ? 1 : -1;
+  dx = along_x ? sx : 0;
+  dy = along_x ? 0 : sy;
 }
 
 // Moves disk i (leaving its cell now) into the neighbouring cell; (dx, dy) is the step.

@@ -116,6 +116,7 @@ class Engine {
   };
   static constexpr int kCellCapacity = 4;
   using Cell = std::array<std::int32_t, kCellCapacity>;  // disks, then -1
+  static_assert(sizeof(Cell) == 16, "cells are read as one 16-byte vector");
 
   void load(const std::vector<Disk>& disks, const std::vector<std::uint64_t>& counts);
   void rebuild();
