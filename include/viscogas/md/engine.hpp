@@ -16,6 +16,10 @@
 // advanced only when they take part in an event (each carries its own time). Disks are
 // stored in cell order, re-sorted at every resync(), so that neighbours are close in
 // memory; ids (the order of the initial state, of snapshots and checkpoints) are kept.
+// At N = 1e5 an event mostly waits for memory: the disk of the likely next event (the
+// calendar's next_hint()) is fetched during the current one, and the cells it will read
+// once that disk is in; cells are read as 16-byte vectors, and the random choices (wall,
+// direction, cell occupancy) are made without branches.
 //
 // Keeping numbers O(1) over 27 decades of cooling: the engine integrates scaled velocities
 // u = v / S. When the scaled energy (kept up to date collision by collision) falls below
