@@ -1,9 +1,16 @@
 // `viscogas bench md`: collisions per second and bytes per particle at N = 1e4 and 1e5,
 // elastic and viscoelastic, phi = 0.2 (physics.md s.1). Prints what it measured.
+//
+// The speed of a shared machine varies from one minute to the next (here by up to 40%), so
+// with --repeat R every configuration is measured R times, the configurations taking turns,
+// and the best, median and worst rate are printed.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <viscogas/app/bench.hpp>
 #include <viscogas/app/run.hpp>
 #include <viscogas/cases/case_physics.hpp>
@@ -11,58 +18,108 @@
 
 namespace viscogas::app {
 
-int bench_md(bool quick, const std::string& checkpoint_dir) {
+namespace {
+
+// What one measurement found.
+struct MdSample {
+  double rate, bytes_per_particle, stale, crossings;
+};
+
+// Collisions per second over `chunks` x 10 collisions per particle from where e is,
+// resynchronised every 10 as md runs with md.series_interval = 10 are.
+MdSample measure(md::Engine& e, int chunks) {
   using clock = std::chrono::steady_clock;
-  fmt::print("viscogas {} bench md: hard disks, one core\n", version());
-  auto header = [] {
+  const auto n = e.size();
+  const auto c0 = e.stats().collisions, s0 = e.stats().invalid_events,
+             x0 = e.stats().cell_crossings;
+  const auto t0 = clock::now();
+  for (int k = 0; k < chunks; ++k) {
+    e.run(10 * n / 2);
+    e.resync();
+  }
+  const double secs = std::chrono::duration<double>(clock::now() - t0).count();
+  const auto done = static_cast<double>(e.stats().collisions - c0);
+  return {done / secs, static_cast<double>(e.memory_bytes()) / n,
+          static_cast<double>(e.stats().invalid_events - s0) / done,
+          static_cast<double>(e.stats().cell_crossings - x0) / done};
+}
+
+struct Config {
+  std::size_t n;
+  std::string model;
+  std::function<MdSample()> sample;  // builds a fresh engine and measures it
+};
+
+// Measures every configuration `repeat` times, in turns, and prints one row each.
+void measure_all(const std::vector<Config>& configs, int repeat) {
+  if (repeat == 1) {
     fmt::print("{:>8} {:>14} {:>16} {:>18} {:>16} {:>18}\n", "N", "model", "collisions/s",
                "bytes/particle", "stale fraction", "crossings/coll.");
-  };
-  physics::Gas gas;
-  const physics::ElasticModel elastic;
-  const physics::ViscoelasticModel visco(physics::ViscoelasticParams{});
-  // Collisions per second over `chunks` x 10 collisions per particle from where e is,
-  // resynchronised every 10 as md runs with md.series_interval = 10 are.
-  auto measure = [&](md::Engine& e, int chunks, const std::string& what) {
-    const auto n = e.size();
-    const auto c0 = e.stats().collisions, s0 = e.stats().invalid_events,
-               x0 = e.stats().cell_crossings;
-    const auto t0 = clock::now();
-    for (int k = 0; k < chunks; ++k) {
-      e.run(10 * n / 2);
-      e.resync();
-    }
-    const double secs = std::chrono::duration<double>(clock::now() - t0).count();
-    const auto done = static_cast<double>(e.stats().collisions - c0);
-    fmt::print("{:>8} {:>14} {:>16.3e} {:>18.0f} {:>16.3f} {:>18.2f}\n", n, what, done / secs,
-               static_cast<double>(e.memory_bytes()) / n,
-               static_cast<double>(e.stats().invalid_events - s0) / done,
-               static_cast<double>(e.stats().cell_crossings - x0) / done);
-  };
+  } else {
+    fmt::print("{:>8} {:>14} {:>34} {:>16} {:>16} {:>16}\n", "N", "model",
+               fmt::format("collisions/s best, median, worst ({} runs)", repeat), "bytes/particle",
+               "stale fraction", "crossings/coll.");
+  }
+  std::fflush(stdout);
+  std::vector<std::vector<MdSample>> got(configs.size());
+  for (int r = 0; r < repeat; ++r) {
+    if (repeat > 1) fmt::print(stderr, "bench md: round {} of {}\n", r + 1, repeat);
+    for (std::size_t c = 0; c < configs.size(); ++c) got[c].push_back(configs[c].sample());
+  }
+  for (std::size_t c = 0; c < configs.size(); ++c) {
+    auto s = got[c];
+    std::sort(s.begin(), s.end(),
+              [](const MdSample& a, const MdSample& b) { return a.rate > b.rate; });
+    const auto& m = s[s.size() / 2];
+    const std::string rate =
+        repeat == 1 ? fmt::format("{:>16.3e}", s[0].rate)
+                    : fmt::format("{:>34}", fmt::format("{:.3e}  {:.3e}  {:.3e}", s.front().rate,
+                                                        m.rate, s.back().rate));
+    fmt::print("{:>8} {:>14} {} {:>{}.0f} {:>16.3f} {:>{}.2f}\n", configs[c].n, configs[c].model,
+               rate, m.bytes_per_particle, repeat == 1 ? 18 : 16, m.stale, m.crossings,
+               repeat == 1 ? 18 : 16);
+  }
+}
+
+}  // namespace
+
+int bench_md(bool quick, const std::string& checkpoint_dir, int repeat) {
+  fmt::print("viscogas {} bench md: hard disks, one core\n", version());
+  const int chunks = quick ? 2 : 10;
   if (!checkpoint_dir.empty()) {
     const auto c = cases::load_case((std::filesystem::path(checkpoint_dir) / "case.toml").string());
     const auto case_gas = cases::make_gas(c);
     const auto model = cases::make_collision_model(c);
     const auto st = read_md_checkpoint(checkpoint_dir, c);
-    md::Engine e(case_gas.box_side(static_cast<double>(st.disks.size())), case_gas.sigma,
-                 case_gas.mass, *model, st);
+    const double L = case_gas.box_side(static_cast<double>(st.disks.size()));
+    const double C = 2.0 * static_cast<double>(st.stats.collisions) / st.disks.size();
     fmt::print("from the checkpoint in {} at C = {:.6g} collisions per particle (phi = {}):\n",
-               checkpoint_dir, e.collisions_per_particle(), case_gas.phi);
-    header();
-    measure(e, quick ? 2 : 10, model->name());
+               checkpoint_dir, C, case_gas.phi);
+    measure_all({{st.disks.size(), model->name(),
+                  [&] {
+                    md::Engine e(L, case_gas.sigma, case_gas.mass, *model, st);
+                    return measure(e, chunks);
+                  }}},
+                repeat);
     return 0;
   }
+  physics::Gas gas;
+  const physics::ElasticModel elastic;
+  const physics::ViscoelasticModel visco(physics::ViscoelasticParams{});
   fmt::print("homogeneous gas, phi = 0.2, after 10 collisions per particle melting the lattice:\n");
-  header();
+  std::vector<Config> configs;
   for (std::size_t n : {std::size_t{10000}, std::size_t{100000}}) {
     for (const physics::CollisionModel* m : {static_cast<const physics::CollisionModel*>(&elastic),
                                              static_cast<const physics::CollisionModel*>(&visco)}) {
-      const double L = gas.box_side(static_cast<double>(n));
-      md::Engine e(L, 1.0, 1.0, *m, md::initial_disks(n, L, 1.0, 1.0, 1.0, 1));
-      e.run(5 * n);  // melt the lattice: 10 collisions per particle
-      measure(e, quick ? 2 : 10, m->name());
+      configs.push_back({n, m->name(), [&gas, m, n, chunks] {
+                           const double L = gas.box_side(static_cast<double>(n));
+                           md::Engine e(L, 1.0, 1.0, *m, md::initial_disks(n, L, 1.0, 1.0, 1.0, 1));
+                           e.run(5 * n);  // melt the lattice: 10 collisions per particle
+                           return measure(e, chunks);
+                         }});
     }
   }
+  measure_all(configs, repeat);
   fmt::print("target (issue 4): 1.5e6 collisions/s at N = 1e5, at most 256 bytes per particle\n");
   return 0;
 }

@@ -45,6 +45,12 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::IsMember({"hydro", "md"}));
   bench->add_flag("--quick", bench_quick, "short measurements, skip full runs");
+  int bench_repeat = 1;
+  bench
+      ->add_option("--repeat", bench_repeat,
+                   "md: measure each configuration this many times, in turns, and print the "
+                   "best, median and worst rate")
+      ->check(CLI::Range(1, 1000));
   std::string bench_checkpoint;
   bench->add_option("--checkpoint", bench_checkpoint,
                     "md: measure from the checkpoint in this run directory instead");
@@ -78,8 +84,13 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("version")) {
       fmt::print("viscogas {}\n", viscogas::app::version());
     } else if (app.got_subcommand("bench")) {
-      return bench_what == "md" ? viscogas::app::bench_md(bench_quick, bench_checkpoint)
-                                : viscogas::app::bench_hydro(bench_quick);
+      if (bench_what == "hydro" && (bench_repeat != 1 || !bench_checkpoint.empty())) {
+        fmt::print(stderr, "viscogas: --repeat and --checkpoint are options of bench md\n");
+        return 2;
+      }
+      return bench_what == "md"
+                 ? viscogas::app::bench_md(bench_quick, bench_checkpoint, bench_repeat)
+                 : viscogas::app::bench_hydro(bench_quick);
     } else if (app.got_subcommand("keys")) {
       fmt::print("{}", viscogas::cases::schema_markdown(viscogas::cases::case_schema()));
     } else if (app.got_subcommand("list")) {

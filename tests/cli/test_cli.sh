@@ -37,5 +37,8 @@ expect 2 "no checkpoint to resume from" -- "$bin" run md-elastic --resume "$tmp/
 expect 0 "collisions/s" -- "$bin" bench md --quick
 expect 0 "" -- "$bin" run md-quick --quiet --set gas.N=1000 --set md.end.value=20.0 --set md.checkpoint_interval=10.0 --out "$tmp/m"
 expect 0 "from the checkpoint in $tmp/m at C = 20 collisions per particle" -- "$bin" bench md --quick --checkpoint "$tmp/m"
+expect 0 "best, median, worst (2 runs)" -- "$bin" bench md --quick --repeat 2 --checkpoint "$tmp/m"
 expect 2 "no checkpoint to resume from" -- "$bin" bench md --checkpoint "$tmp/r"
+expect 2 "options of bench md" -- "$bin" bench hydro --repeat 2
+expect 2 "" -- "$bin" bench md --repeat 0
 exit $fail

@@ -5,5 +5,6 @@ namespace viscogas::app {
 int bench_hydro(bool quick);
 // Homogeneous gas at N = 1e4 and 1e5; with a checkpoint directory (of a `viscogas run` of
 // an md case) instead, the speed from that state on (e.g. the paper run's vortex phase).
-int bench_md(bool quick, const std::string& checkpoint_dir = "");
+// repeat: measurements of each configuration (taking turns); best, median and worst printed.
+int bench_md(bool quick, const std::string& checkpoint_dir = "", int repeat = 1);
 }  // namespace viscogas::app
