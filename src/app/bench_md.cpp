@@ -54,11 +54,11 @@ struct Config {
 void measure_all(const std::vector<Config>& configs, int repeat) {
   if (repeat == 1) {
     fmt::print("{:>8} {:>14} {:>16} {:>18} {:>16} {:>18}\n", "N", "model", "collisions/s",
-               "bytes/particle", "stale fraction", "crossings/coll.");
+               "bytes/particle", "stale per coll.", "crossings/coll.");
   } else {
     fmt::print("{:>8} {:>14} {:>34} {:>16} {:>16} {:>16}\n", "N", "model",
                fmt::format("collisions/s best, median, worst ({} runs)", repeat), "bytes/particle",
-               "stale fraction", "crossings/coll.");
+               "stale per coll.", "crossings/coll.");
   }
   std::fflush(stdout);
   std::vector<std::vector<MdSample>> got(configs.size());
