@@ -67,7 +67,7 @@ void measure_all(const std::vector<Config>& configs, int repeat) {
     for (std::size_t c = 0; c < configs.size(); ++c) got[c].push_back(configs[c].sample());
   }
   for (std::size_t c = 0; c < configs.size(); ++c) {
-    auto s = got[c];
+    auto& s = got[c];
     std::sort(s.begin(), s.end(),
               [](const MdSample& a, const MdSample& b) { return a.rate > b.rate; });
     const auto& m = s[s.size() / 2];
