@@ -110,6 +110,7 @@ void Engine::rebuild() {
   }
   p_ = std::move(sorted);
   id_ = std::move(ids);
+  around_ = {-m_ - 1, -m_, -m_ + 1, -1, 0, 1, m_ - 1, m_, m_ + 1};
   Cell empty;
   empty.fill(-1);
   cells_.assign(static_cast<std::size_t>(m_) * m_, empty);
@@ -181,14 +182,15 @@ void Engine::cell_remove(int i, int c) {
   slots[last] = -1;
 }
 
-void Engine::advance(Particle& a) const {
+[[gnu::always_inline]] inline void Engine::advance(Particle& a) const {
   a.x += a.ux * (now_ - a.t);
   a.y += a.uy * (now_ - a.t);
   a.t = now_;
 }
 
 // Distances (at the disk's own time) from disk a to the walls of its cell it moves towards.
-void Engine::wall_distances(const Particle& a, double& rx, double& ry) const {
+[[gnu::always_inline]] inline void Engine::wall_distances(const Particle& a, double& rx,
+                                                          double& ry) const {
   // Without branches (the signs of the velocity components are random, a branch on them
   // mispredicts half the time): the wall is cx + 1 (moving up) or cx (moving down) cell
   // widths from 0, and multiplying by the sign of the velocity is exact.
@@ -197,7 +199,7 @@ void Engine::wall_distances(const Particle& a, double& rx, double& ry) const {
 }
 
 // Epoch time at which disk a leaves its cell (never before now_), INFINITY at rest.
-double Engine::crossing_time(const Particle& a) const {
+[[gnu::always_inline]] inline double Engine::crossing_time(const Particle& a) const {
   double rx, ry;
   wall_distances(a, rx, ry);
   const double tx = a.ux != 0 ? rx / std::abs(a.ux) : INFINITY;
@@ -209,28 +211,30 @@ double Engine::crossing_time(const Particle& a) const {
 // best.coll_time. At large N much of the cost is cache misses: the cells are all read
 // first and the disks in them all fetched before any is used, so that the misses overlap
 // (measured ~1.2x faster at N = 1e5 than reading cell by cell).
-void Engine::scan_cells(int i, const int* cells, int ncells, double xi, double yi,
+void Engine::scan_cells(int i, const int* cells, int ncells, double xi, double yi, bool interior,
                         Particle& best) const {
-  for (int k = 0; k < ncells; ++k) __builtin_prefetch(&cell(cells[k]));
+  // (Local pointers: the compiler cannot tell that the stores to `best` leave the vectors
+  // alone, and would reload their addresses.)
+  const Cell* const cell = cells_.data();
+  const Particle* const p = p_.data();
+  for (int k = 0; k < ncells; ++k) __builtin_prefetch(&cell[cells[k]]);
   // Gather: each cell's 4 slots are copied whole, 16 bytes, and the count advances by the
   // number of its disks.
   alignas(16) int cand[9 * kCellCapacity];
   int n = 0;
   for (int k = 0; k < ncells; ++k) {
-    const __m128i slots = load_slots(cell(cells[k]));
+    const __m128i slots = load_slots(cell[cells[k]]);
     _mm_storeu_si128(reinterpret_cast<__m128i*>(cand + n), slots);
     n += disks_in(slots);
   }
-  for (int k = 0; k < n; ++k) __builtin_prefetch(&p_[cand[k]]);
-  const auto& a = p_[i];
-  const double s2 = sigma_ * sigma_;
-  // Away from the box edges the separations are a few cells, never near L/2: no wrapping.
-  const bool interior = a.cx >= 2 && a.cx < m_ - 2 && a.cy >= 2 && a.cy < m_ - 2;
+  for (int k = 0; k < n; ++k) __builtin_prefetch(&p[cand[k]]);
+  const auto& a = p[i];
+  const double s2 = sigma_ * sigma_, now = now_;
   for (int k = 0; k < n; ++k) {
     const int j = cand[k];
     if (j == i) continue;
-    const auto& b = p_[j];
-    double rx = b.x + b.ux * (now_ - b.t) - xi, ry = b.y + b.uy * (now_ - b.t) - yi;
+    const auto& b = p[j];
+    double rx = b.x + b.ux * (now - b.t) - xi, ry = b.y + b.uy * (now - b.t) - yi;
     if (!interior) minimum_image(rx, ry);
     const double vx = b.ux - a.ux, vy = b.uy - a.uy;
     const double bdot = rx * vx + ry * vy;
@@ -244,8 +248,8 @@ void Engine::scan_cells(int i, const int* cells, int ncells, double xi, double y
       if (disc < 0.0) continue;
       dt = (r2 - s2) / (-bdot + std::sqrt(disc));  // the smaller root, without cancellation
     }
-    if (now_ + dt < best.coll_time) {
-      best.coll_time = now_ + dt;
+    if (now + dt < best.coll_time) {
+      best.coll_time = now + dt;
       best.partner = j;
       best.partner_count = b.count;
     }
@@ -258,15 +262,22 @@ void Engine::find_collision(int i) {
   const double xi = a.x + a.ux * (now_ - a.t), yi = a.y + a.uy * (now_ - a.t);
   a.coll_time = INFINITY;
   a.partner = -1;
-  const int x0 = wrap(a.cx - 1), x2 = wrap(a.cx + 1);
-  int cells[9], k = 0;
-  for (int dy = -1; dy <= 1; ++dy) {
-    const int row = wrap(a.cy + dy);
-    cells[k++] = cell_index(x0, row);
-    cells[k++] = cell_index(a.cx, row);
-    cells[k++] = cell_index(x2, row);
+  int cells[9];
+  const bool interior = away_from_edges(a, 1);
+  if (interior) {
+    const int c = cell_of(a);
+    for (int k = 0; k < 9; ++k) cells[k] = c + around_[k];
+  } else {
+    const int x0 = wrap(a.cx - 1), x2 = wrap(a.cx + 1);
+    int k = 0;
+    for (int dy = -1; dy <= 1; ++dy) {
+      const int row = wrap(a.cy + dy);
+      cells[k++] = cell_index(x0, row);
+      cells[k++] = cell_index(a.cx, row);
+      cells[k++] = cell_index(x2, row);
+    }
   }
-  scan_cells(i, cells, 9, xi, yi, a);
+  scan_cells(i, cells, 9, xi, yi, interior, a);
 }
 
 // The earliest event of disk i from now_: that collision, or leaving its cell.
@@ -278,17 +289,24 @@ void Engine::predict(int i) {
 // After disk i moved one cell in direction (dx, dy): its predicted collision stays valid (its
 // velocity did not change); only the three cells that entered its 3x3 neighbourhood can
 // hold an earlier partner.
-void Engine::predict_after_crossing(int i, int dx, int dy) {
+[[gnu::always_inline]] inline void Engine::predict_after_crossing(int i, int dx, int dy) {
   auto& a = p_[i];
   int cells[3];
-  if (dx != 0) {
+  const bool interior = away_from_edges(a, 1);
+  if (interior) {
+    // One step on (the entering row or column), then across it.
+    const int ahead = cell_of(a) + (dx != 0 ? dx : dy * m_), across = dx != 0 ? m_ : 1;
+    cells[0] = ahead - across;
+    cells[1] = ahead;
+    cells[2] = ahead + across;
+  } else if (dx != 0) {
     const int col = wrap(a.cx + dx);
     for (int k = -1; k <= 1; ++k) cells[k + 1] = cell_index(col, wrap(a.cy + k));
   } else {
     const int row = wrap(a.cy + dy);
     for (int k = -1; k <= 1; ++k) cells[k + 1] = cell_index(wrap(a.cx + k), row);
   }
-  scan_cells(i, cells, 3, a.x, a.y, a);
+  scan_cells(i, cells, 3, a.x, a.y, interior, a);
   schedule(i);
 }
 
@@ -321,7 +339,8 @@ void Engine::collide(int i, int j) {
 // The step (dx, dy) to the cell that disk a enters next: through the wall it reaches first,
 // comparing the remaining distances over the speeds, rx / |ux| <= ry / |uy|, multiplied out
 // (either choice is right at a corner). The same at any time before the crossing.
-void Engine::crossing_direction(const Particle& a, int& dx, int& dy) const {
+[[gnu::always_inline]] inline void Engine::crossing_direction(const Particle& a, int& dx,
+                                                              int& dy) const {
   double rx, ry;
   wall_distances(a, rx, ry);
   // (Bitwise | and &: evaluated whole, without branches.)
@@ -332,7 +351,7 @@ void Engine::crossing_direction(const Particle& a, int& dx, int& dy) const {
 }
 
 // Moves disk i (leaving its cell now) into the neighbouring cell; (dx, dy) is the step.
-void Engine::cross_cell(int i, int& dx, int& dy) {
+[[gnu::always_inline]] inline void Engine::cross_cell(int i, int& dx, int& dy) {
   auto& d = p_[i];
   advance(d);
   const int c = cell_of(d);
@@ -368,8 +387,17 @@ void Engine::cross_cell(int i, int& dx, int& dy) {
 // enters and the three cells that come into its neighbourhood.
 void Engine::prefetch_event(int i) const {
   const auto& a = p_[i];
+  const bool inside = away_from_edges(a, 2);
   if (queue_.time(i) == a.coll_time) {
     if (a.partner >= 0) __builtin_prefetch(&p_[a.partner]);
+    if (inside) {
+      const int c = cell_of(a);
+      for (const int row : {c - m_, c, c + m_}) {
+        __builtin_prefetch(&cell(row - 1));
+        __builtin_prefetch(&cell(row + 1));
+      }
+      return;
+    }
     const int x0 = wrap(a.cx - 1), x2 = wrap(a.cx + 1);
     for (int dy = -1; dy <= 1; ++dy) {
       const int row = wrap(a.cy + dy);
@@ -381,6 +409,15 @@ void Engine::prefetch_event(int i) const {
   int dx, dy;
   crossing_direction(a, dx, dy);
   __builtin_prefetch(&cell(cell_of(a)));
+  if (inside) {
+    const int step = dx != 0 ? dx : dy * m_, across = dx != 0 ? m_ : 1;
+    const int ahead = cell_of(a) + 2 * step;
+    __builtin_prefetch(&cell(cell_of(a) + step));
+    __builtin_prefetch(&cell(ahead - across));
+    __builtin_prefetch(&cell(ahead));
+    __builtin_prefetch(&cell(ahead + across));
+    return;
+  }
   __builtin_prefetch(&cell(cell_index(wrap(a.cx + dx), wrap(a.cy + dy))));
   if (dx != 0) {
     const int col = wrap(a.cx + 2 * dx);

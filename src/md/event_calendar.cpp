@@ -17,43 +17,6 @@ void EventCalendar::reset(int n, double now, double width, int buckets) {
   current_ = bucket_of(now) == INT64_MAX ? 0 : bucket_of(now);
 }
 
-std::int64_t EventCalendar::bucket_of(double t) const {
-  const double b = t * inv_width_;
-  if (!(b < 9.0e18)) return INT64_MAX;  // far future or infinite: overflow for good
-  return b > 0.0 ? static_cast<std::int64_t>(b) : 0;
-}
-
-void EventCalendar::link(int i, int list) {
-  Node& nd = node_[i];
-  nd.prev = -list - 1;
-  nd.next = head_[list];
-  if (nd.next >= 0) node_[nd.next].prev = i;
-  head_[list] = i;
-}
-
-void EventCalendar::unlink(int i) {
-  Node& nd = node_[i];
-  if (nd.next >= 0) node_[nd.next].prev = nd.prev;
-  if (nd.prev >= 0)
-    node_[nd.prev].next = nd.next;
-  else
-    head_[-nd.prev - 1] = nd.next;
-  nd.prev = kNotQueued;
-}
-
-void EventCalendar::insert(int i, double t) {
-  node_[i].time = t;
-  const std::int64_t b = std::max(current_, bucket_of(t));
-  if (b - current_ < buckets_)
-    link(i, static_cast<int>(b & (buckets_ - 1)));
-  else
-    link(i, buckets_);
-}
-
-void EventCalendar::erase(int i) {
-  if (node_[i].prev != kNotQueued) unlink(i);
-}
-
 // Moves the overflow items that now fall inside the ring [current_, current_ + buckets_).
 void EventCalendar::refill_from_overflow() {
   for (int i = head_[buckets_]; i >= 0;) {
@@ -78,38 +41,25 @@ bool EventCalendar::jump_to_overflow() {
   return true;
 }
 
-int EventCalendar::top() {
+// The earliest item of the first non-empty bucket among the kHintBuckets after the
+// current one (-1 if they are all empty): the next top() unless an earlier item is
+// inserted in between.
+int EventCalendar::earliest_ahead() const {
+  constexpr int kHintBuckets = 4;
   const std::int64_t mask = buckets_ - 1;
-  int empty = 0;
-  while (true) {
-    int i = head_[current_ & mask];
-    if (i >= 0) {
-      int best = i, second = -1;
-      double best_time = node_[i].time, second_time = INFINITY;
-      for (i = node_[i].next; i >= 0; i = node_[i].next) {
-        const double t = node_[i].time;
-        if (t < best_time) {
-          second = best;
-          second_time = best_time;
-          best = i;
-          best_time = t;
-        } else if (t < second_time) {
-          second = i;
-          second_time = t;
-        }
+  for (int k = 1; k <= kHintBuckets; ++k) {
+    int i = head_[(current_ + k) & mask];
+    if (i < 0) continue;
+    int best = i;
+    double best_time = node_[i].time;
+    for (i = node_[i].next; i >= 0; i = node_[i].next)
+      if (node_[i].time < best_time) {
+        best = i;
+        best_time = node_[i].time;
       }
-      // The runner-up, or else the first item of the next bucket: likely the next top().
-      next_ = second >= 0 ? second : head_[(current_ + 1) & mask];
-      return top_ = best;
-    }
-    if (++empty > buckets_) {  // a whole turn without an item: the ring is empty
-      if (!jump_to_overflow()) return -1;
-      empty = 0;
-      continue;
-    }
-    ++current_;
-    if ((current_ & mask) == 0) refill_from_overflow();
+    return best;
   }
+  return -1;
 }
 
 }  // namespace viscogas::md

@@ -127,7 +127,9 @@ class Engine {
   void find_collision(int i);
   void predict(int i);
   void predict_after_crossing(int i, int dx, int dy);
-  void scan_cells(int i, const int* cells, int ncells, double xi, double yi, Particle& best) const;
+  // `interior`: disk i is away_from_edges(1), so no separation needs periodic wrapping.
+  void scan_cells(int i, const int* cells, int ncells, double xi, double yi, bool interior,
+                  Particle& best) const;
   void wall_distances(const Particle& a, double& rx, double& ry) const;
   double crossing_time(const Particle& a) const;
   void advance(Particle& a) const;
@@ -142,6 +144,12 @@ class Engine {
   Cell& cell(int c) { return cells_[c]; }
   const Cell& cell(int c) const { return cells_[c]; }
   int wrap(int c) const { return c < 0 ? c + m_ : (c >= m_ ? c - m_ : c); }  // periodic
+  // Whether disk a's cell is at least r cells from the box edges: then the cells up to r
+  // away are at fixed index offsets, without periodic wrapping (all but ~4r/m of cells).
+  bool away_from_edges(const Particle& a, int r) const {
+    return static_cast<unsigned>(a.cx - r) < static_cast<unsigned>(m_ - 2 * r) &&
+           static_cast<unsigned>(a.cy - r) < static_cast<unsigned>(m_ - 2 * r);
+  }
   void minimum_image(double& rx, double& ry) const;
   void cell_insert(int i, int c);
   void cell_remove(int i, int c);
@@ -154,7 +162,8 @@ class Engine {
   std::vector<int> id_;      // id of p_[k]
   int m_;                    // cells per side
   double cell_;
-  std::vector<Cell> cells_;  // row by row: cell(cell_index(cx, cy))
+  std::vector<Cell> cells_;      // row by row: cell(cell_index(cx, cy))
+  std::array<int, 9> around_{};  // index offsets of the 3x3 cells around one, row by row
   EventCalendar queue_;
   double now_ = 0.0;          // epoch time
   double scale_ = 1.0;        // S

@@ -58,6 +58,7 @@ class EventCalendar {
   void unlink(int i);
   void refill_from_overflow();
   bool jump_to_overflow();
+  int earliest_ahead() const;
 
   std::vector<Node> node_;
   std::vector<int> head_;     // lists 0..buckets-1: the ring; list `buckets`: overflow
@@ -67,5 +68,80 @@ class EventCalendar {
   int next_ = -1;             // next_hint()
   double width_ = 1.0, inv_width_ = 1.0;
 };
+
+// Hot paths, inline: they run several times per event.
+
+inline std::int64_t EventCalendar::bucket_of(double t) const {
+  const double b = t * inv_width_;
+  if (!(b < 9.0e18)) return INT64_MAX;  // far future or infinite: overflow for good
+  return b > 0.0 ? static_cast<std::int64_t>(b) : 0;
+}
+
+inline void EventCalendar::link(int i, int list) {
+  Node& nd = node_[i];
+  nd.prev = -list - 1;
+  nd.next = head_[list];
+  if (nd.next >= 0) node_[nd.next].prev = i;
+  head_[list] = i;
+}
+
+inline void EventCalendar::unlink(int i) {
+  Node& nd = node_[i];
+  if (nd.next >= 0) node_[nd.next].prev = nd.prev;
+  if (nd.prev >= 0)
+    node_[nd.prev].next = nd.next;
+  else
+    head_[-nd.prev - 1] = nd.next;
+  nd.prev = kNotQueued;
+}
+
+inline void EventCalendar::insert(int i, double t) {
+  node_[i].time = t;
+  const std::int64_t b = std::max(current_, bucket_of(t));
+  if (b - current_ < buckets_)
+    link(i, static_cast<int>(b & (buckets_ - 1)));
+  else
+    link(i, buckets_);
+}
+
+inline void EventCalendar::erase(int i) {
+  if (node_[i].prev != kNotQueued) unlink(i);
+}
+
+inline int EventCalendar::top() {
+  const std::int64_t mask = buckets_ - 1;
+  int empty = 0;
+  while (true) {
+    int i = head_[current_ & mask];
+    if (i >= 0) {
+      int best = i, second = -1;
+      double best_time = node_[i].time, second_time = INFINITY;
+      for (i = node_[i].next; i >= 0; i = node_[i].next) {
+        const double t = node_[i].time;
+        if (t < best_time) {
+          second = best;
+          second_time = best_time;
+          best = i;
+          best_time = t;
+        } else if (t < second_time) {
+          second = i;
+          second_time = t;
+        }
+      }
+      // The runner-up, or else the earliest item of the next non-empty bucket among the
+      // following few: likely the next top().
+      if (second < 0) second = earliest_ahead();
+      next_ = second;
+      return top_ = best;
+    }
+    if (++empty > buckets_) {  // a whole turn without an item: the ring is empty
+      if (!jump_to_overflow()) return -1;
+      empty = 0;
+      continue;
+    }
+    ++current_;
+    if ((current_ & mask) == 0) refill_from_overflow();
+  }
+}
 
 }  // namespace viscogas::md
