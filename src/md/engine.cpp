@@ -217,7 +217,6 @@ void Engine::scan_cells(int i, const int* cells, int ncells, double xi, double y
   // alone, and would reload their addresses.)
   const Cell* const cell = cells_.data();
   const Particle* const p = p_.data();
-  for (int k = 0; k < ncells; ++k) __builtin_prefetch(&cell[cells[k]]);
   // Gather: each cell's 4 slots are copied whole, 16 bytes, and the count advances by the
   // number of its disks.
   alignas(16) int cand[9 * kCellCapacity];
@@ -231,8 +230,9 @@ void Engine::scan_cells(int i, const int* cells, int ncells, double xi, double y
   const auto& a = p[i];
   const double s2 = sigma_ * sigma_, now = now_;
   for (int k = 0; k < n; ++k) {
+    // Disk i itself is among the candidates of find_collision: rx = ry = vx = vy = 0 exactly
+    // (the same expressions), so it is dropped as receding below, without a branch of its own.
     const int j = cand[k];
-    if (j == i) continue;
     const auto& b = p[j];
     double rx = b.x + b.ux * (now - b.t) - xi, ry = b.y + b.uy * (now - b.t) - yi;
     if (!interior) minimum_image(rx, ry);
