@@ -452,11 +452,12 @@ void Engine::rescale() {
 RunStop Engine::run(std::uint64_t collisions, double t_max) {
   const std::uint64_t target = stats_.collisions + collisions;
   const double threshold = 0.5 * energy_ref_ * p_.size();  // u2_ below it: rescale
+  const bool timed = t_max < INFINITY;                     // (spares a division per event when not)
   while (stats_.collisions < target) {
     const int i = queue_.top();
     if (i < 0) return RunStop::kNoEvents;  // no disk will move into another or out of its cell
     const double t = queue_.time(i);
-    if (time_before_ + t / scale_ >= t_max) {
+    if (timed && time_before_ + t / scale_ >= t_max) {
       now_ = std::clamp((t_max - time_before_) * scale_, now_, t);
       return RunStop::kTime;
     }
