@@ -111,6 +111,7 @@ void Engine::rebuild() {
   p_ = std::move(sorted);
   id_ = std::move(ids);
   around_ = {-m_ - 1, -m_, -m_ + 1, -1, 0, 1, m_ - 1, m_, m_ + 1};
+  for (int r = 0; r < 3; ++r) inner_[r] = static_cast<unsigned>(std::max(m_ - 2 * r, 0));
   Cell empty;
   empty.fill(-1);
   cells_.assign(static_cast<std::size_t>(m_) * m_, empty);

@@ -147,9 +147,10 @@ class Engine {
   // Whether disk a's cell is at least r cells from the box edges: then the cells up to r
   // away are at fixed index offsets, without periodic wrapping (all but ~4r/m of cells).
   bool away_from_edges(const Particle& a, int r) const {
-    return static_cast<unsigned>(a.cx - r) < static_cast<unsigned>(m_ - 2 * r) &&
-           static_cast<unsigned>(a.cy - r) < static_cast<unsigned>(m_ - 2 * r);
+    return static_cast<unsigned>(a.cx - r) < inner_[r] &&
+           static_cast<unsigned>(a.cy - r) < inner_[r];
   }
+
   void minimum_image(double& rx, double& ry) const;
   void cell_insert(int i, int c);
   void cell_remove(int i, int c);
@@ -162,8 +163,9 @@ class Engine {
   std::vector<int> id_;      // id of p_[k]
   int m_;                    // cells per side
   double cell_;
-  std::vector<Cell> cells_;      // row by row: cell(cell_index(cx, cy))
-  std::array<int, 9> around_{};  // index offsets of the 3x3 cells around one, row by row
+  std::vector<Cell> cells_;          // row by row: cell(cell_index(cx, cy))
+  std::array<int, 9> around_{};      // index offsets of the 3x3 cells around one, row by row
+  std::array<unsigned, 3> inner_{};  // cells per side at least r from the edges: max(m - 2r, 0)
   EventCalendar queue_;
   double now_ = 0.0;          // epoch time
   double scale_ = 1.0;        // S
