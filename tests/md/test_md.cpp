@@ -67,6 +67,26 @@ TEST_CASE("md: momentum conserved, no overlaps, energy never increases", "[md]")
   CHECK(0.5 * u2 / b.n <= 1.0);
 }
 
+TEST_CASE("md: boxes 3 to 7 cells wide, where neighbourhoods wrap: conservation, no overlaps",
+          "[md]") {
+  // The engine finds the cells around a disk away from the box edges at fixed index
+  // offsets and wraps only near the edges; in these boxes (N = 4, 6, 9, 16 at phi = 0.2:
+  // 3, 4, 5 and 7 cells per side) almost every disk is near an edge.
+  for (const std::size_t n : {4, 6, 9, 16}) {
+    const Box b(n);
+    const physics::ElasticModel el;
+    auto e = b.engine(el, 3);
+    e.run(500 * n, 1e4);  // 1000 collisions per disk, or at most t = 1e4 (~1e4 per disk)
+    CHECK(e.collisions_per_particle() >= 1000.0);
+    e.synchronise();
+    CHECK(e.min_separation() > 1.0 - 1e-9);
+    CHECK(std::abs(e.energy_per_particle() - 1.0) < 1e-11);  // elastic: round-off only
+    double px, py;
+    e.total_momentum(px, py);
+    CHECK(std::abs(px) + std::abs(py) < 1e-12 * n);
+  }
+}
+
 TEST_CASE("md constant restitution: Haff's law in the homogeneous cooling state", "[md]") {
   // eps = 0.98, N = 4000: homogeneous for the first ~50 collisions per particle. Haff in
   // collisions: T/T0 = exp(-(1 - eps^2) C / 2) (physics.md s.3, a2 = 0; the Sonine
