@@ -227,7 +227,10 @@ void Engine::scan_cells(int i, const int* cells, int ncells, double xi, double y
     _mm_storeu_si128(reinterpret_cast<__m128i*>(cand + n), slots);
     n += disks_in(slots);
   }
-  for (int k = 0; k < n; ++k) __builtin_prefetch(&p[cand[k]]);
+  // The first four without a loop (the slots after the last disk gathered are -1: disk 0
+  // is fetched instead), a loop only for the rest: its exit would be mispredicted.
+  for (int k = 0; k < 4; ++k) __builtin_prefetch(&p[std::max(cand[k], 0)]);
+  for (int k = 4; k < n; ++k) __builtin_prefetch(&p[cand[k]]);
   const auto& a = p[i];
   const double s2 = sigma_ * sigma_, now = now_;
   for (int k = 0; k < n; ++k) {
