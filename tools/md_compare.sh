@@ -1,0 +1,78 @@
+#!/bin/bash
+# Compares two builds of viscogas on the md engine, the way docs/md.md's Performance
+# section was measured:
+#   1. same trajectories? md-quick to 40 collisions per particle with both; every dataset of
+#      results.h5 compared bit for bit (NaN-aware);
+#   2. speed: `viscogas bench md --quick` with A and B in turns, ROUNDS rounds, from a
+#      checkpoint directory (DIR/case.toml + DIR/checkpoint.bin of any md run) if given,
+#      else in the homogeneous gas (N = 1e4 and 1e5). Every round and the medians are
+#      printed. This machine's speed changes by up to 2x within an hour, so compare only
+#      binaries measured in turns, and trust a difference only if most rounds agree.
+#
+# usage: tools/md_compare.sh [-r ROUNDS] [-c CHECKPOINT_DIR] BINARY_A BINARY_B
+#   e.g. cp build/viscogas /tmp/vg_old; (change, rebuild); tools/md_compare.sh /tmp/vg_old build/viscogas
+set -euo pipefail
+rounds=3
+checkpoint=
+while getopts "r:c:" opt; do
+  case $opt in
+    r) rounds=$OPTARG ;;
+    c) checkpoint=$OPTARG ;;
+    *) sed -n '2,13p' "$0" >&2; exit 2 ;;
+  esac
+done
+shift $((OPTIND - 1))
+if [ $# -ne 2 ] || [ ! -x "$1" ] || [ ! -x "$2" ]; then
+  sed -n '2,13p' "$0" >&2
+  exit 2
+fi
+if [ -n "$checkpoint" ] && [ ! -f "$checkpoint/checkpoint.bin" ]; then
+  echo "md_compare: no checkpoint.bin in $checkpoint" >&2
+  exit 2
+fi
+a=$1 b=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+echo "== trajectories (md-quick to C = 40)"
+for x in a b; do
+  bin=${!x}
+  "$bin" run md-quick --set md.end.value=40 --out "$work/$x" --force --quiet
+done
+/usr/bin/python3 - "$work/a/results.h5" "$work/b/results.h5" <<'PY'
+import sys
+import h5py
+import numpy as np
+
+fa, fb = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r")
+names = []
+fa.visititems(lambda n, o: names.append(n) if isinstance(o, h5py.Dataset) else None)
+differ = [n for n in names if n not in fb or not np.array_equal(
+    fa[n][()], fb[n][()], equal_nan=fa[n].dtype.kind == "f")]
+print("identical: all %d datasets" % len(names) if not differ else
+      "DIFFERENT: " + " ".join(differ))
+PY
+
+echo "== speed, $rounds rounds in turns${checkpoint:+, from $checkpoint}: collisions/s of each bench row"
+[ -z "$checkpoint" ] && echo "   (N = 1e4 elastic, viscoelastic; N = 1e5 elastic, viscoelastic)"
+args=(bench md --quick)
+[ -n "$checkpoint" ] && args+=(--checkpoint "$checkpoint")
+for r in $(seq "$rounds"); do
+  for x in a b; do
+    bin=${!x}
+    rates=$("$bin" "${args[@]}" 2>/dev/null | awk '$1 ~ /^[0-9]+$/ {printf "%s ", $3}')
+    echo "$x $rates" | tee -a "$work/rates"
+  done
+done
+/usr/bin/python3 - "$work/rates" <<'PY'
+import statistics
+import sys
+
+rows = [line.split() for line in open(sys.argv[1])]
+med = {}
+for x in "ab":
+    cols = list(zip(*[list(map(float, r[1:])) for r in rows if r[0] == x]))
+    med[x] = [statistics.median(c) for c in cols]
+    print("median", x, " ".join("%.3e" % m for m in med[x]))
+print("B/A    ", " ".join("%.3f" % (mb / ma) for ma, mb in zip(med["a"], med["b"])))
+PY
