@@ -33,3 +33,6 @@ add_test(NAME "cli: exit codes and messages"
 set_tests_properties("cli: exit codes and messages" PROPERTIES LABELS cli)
 add_test(NAME "cli: every case in cases/ validates" COMMAND viscogas check --all)
 set_tests_properties("cli: every case in cases/ validates" PROPERTIES LABELS cli)
+add_test(NAME "cli: tools/md_ensemble.py runs, summarises and resumes seeds"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_md_ensemble.sh $<TARGET_FILE:viscogas>)
+set_tests_properties("cli: tools/md_ensemble.py runs, summarises and resumes seeds" PROPERTIES LABELS cli)
