@@ -1,5 +1,6 @@
-// `viscogas bench md`: collisions per second and bytes per particle at N = 1e4 and 1e5,
-// elastic and viscoelastic, phi = 0.2 (physics.md s.1). Prints what it measured.
+// `viscogas bench md`: collisions per second and bytes per particle at N = 1e4 and 1e5
+// (or the N of --sizes), elastic and viscoelastic, phi = 0.2 (physics.md s.1). Prints what
+// it measured.
 //
 // The speed of a shared machine varies from one minute to the next (here by up to 40%), so
 // with --repeat R every configuration is measured R times, the configurations taking turns,
@@ -83,7 +84,8 @@ void measure_all(const std::vector<Config>& configs, int repeat) {
 
 }  // namespace
 
-int bench_md(bool quick, const std::string& checkpoint_dir, int repeat) {
+int bench_md(bool quick, const std::string& checkpoint_dir, int repeat,
+             const std::vector<std::size_t>& sizes) {
   fmt::print("viscogas {} bench md: hard disks, one core\n", version());
   const int chunks = quick ? 2 : 10;
   if (!checkpoint_dir.empty()) {
@@ -108,7 +110,7 @@ int bench_md(bool quick, const std::string& checkpoint_dir, int repeat) {
   const physics::ViscoelasticModel visco(physics::ViscoelasticParams{});
   fmt::print("homogeneous gas, phi = 0.2, after 10 collisions per particle melting the lattice:\n");
   std::vector<Config> configs;
-  for (std::size_t n : {std::size_t{10000}, std::size_t{100000}}) {
+  for (const std::size_t n : sizes) {
     for (const physics::CollisionModel* m : {static_cast<const physics::CollisionModel*>(&elastic),
                                              static_cast<const physics::CollisionModel*>(&visco)}) {
       configs.push_back({n, m->name(), [&gas, m, n, chunks] {

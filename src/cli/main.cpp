@@ -54,6 +54,13 @@ int main(int argc, char** argv) {
   std::string bench_checkpoint;
   bench->add_option("--checkpoint", bench_checkpoint,
                     "md: measure from the checkpoint in this run directory instead");
+  std::vector<std::size_t> bench_sizes;
+  bench
+      ->add_option("--sizes", bench_sizes,
+                   "md: the numbers of disks of the homogeneous gas, e.g. 10000,30000,100000 "
+                   "(default 10000,100000)")
+      ->delimiter(',')
+      ->check(CLI::Range(std::size_t{100}, std::size_t{10000000}));
   app.add_subcommand("keys",
                      "print every case key (type, default, range, meaning) as a Markdown table");
   for (auto* sc : {show, check, run}) {
@@ -84,12 +91,19 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("version")) {
       fmt::print("viscogas {}\n", viscogas::app::version());
     } else if (app.got_subcommand("bench")) {
-      if (bench_what == "hydro" && (bench_repeat != 1 || !bench_checkpoint.empty())) {
-        fmt::print(stderr, "viscogas: --repeat and --checkpoint are options of bench md\n");
+      if (bench_what == "hydro" &&
+          (bench_repeat != 1 || !bench_checkpoint.empty() || !bench_sizes.empty())) {
+        fmt::print(stderr,
+                   "viscogas: --repeat, --checkpoint and --sizes are options of bench md\n");
         return 2;
       }
+      if (!bench_checkpoint.empty() && !bench_sizes.empty()) {
+        fmt::print(stderr, "viscogas: --sizes is for the homogeneous gas, not --checkpoint\n");
+        return 2;
+      }
+      if (bench_sizes.empty()) bench_sizes = {10000, 100000};
       return bench_what == "md"
-                 ? viscogas::app::bench_md(bench_quick, bench_checkpoint, bench_repeat)
+                 ? viscogas::app::bench_md(bench_quick, bench_checkpoint, bench_repeat, bench_sizes)
                  : viscogas::app::bench_hydro(bench_quick);
     } else if (app.got_subcommand("keys")) {
       fmt::print("{}", viscogas::cases::schema_markdown(viscogas::cases::case_schema()));

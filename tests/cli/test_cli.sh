@@ -40,5 +40,8 @@ expect 0 "from the checkpoint in $tmp/m at C = 20 collisions per particle" -- "$
 expect 0 "best, median, worst (2 runs)" -- "$bin" bench md --quick --repeat 2 --checkpoint "$tmp/m"
 expect 2 "no checkpoint to resume from" -- "$bin" bench md --checkpoint "$tmp/r"
 expect 2 "options of bench md" -- "$bin" bench hydro --repeat 2
+expect 0 "    2000   viscoelastic" -- "$bin" bench md --quick --sizes 500,2000
+expect 2 "not --checkpoint" -- "$bin" bench md --quick --sizes 500 --checkpoint "$tmp/m"
+expect 2 "" -- "$bin" bench md --sizes 50
 expect 2 "" -- "$bin" bench md --repeat 0
 exit $fail
