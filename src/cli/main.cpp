@@ -101,7 +101,6 @@ int main(int argc, char** argv) {
         fmt::print(stderr, "viscogas: --sizes is for the homogeneous gas, not --checkpoint\n");
         return 2;
       }
-      if (bench_sizes.empty()) bench_sizes = {10000, 100000};
       return bench_what == "md"
                  ? viscogas::app::bench_md(bench_quick, bench_checkpoint, bench_repeat, bench_sizes)
                  : viscogas::app::bench_hydro(bench_quick);

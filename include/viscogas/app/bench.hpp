@@ -5,9 +5,10 @@
 #include <vector>
 namespace viscogas::app {
 int bench_hydro(bool quick);
-// Homogeneous gas at N = each of `sizes`; with a checkpoint directory (of a `viscogas run`
-// of an md case) instead, the speed from that state on (e.g. the paper run's vortex phase).
-// repeat: measurements of each configuration (taking turns); best, median and worst printed.
+// Homogeneous gas at N = each of `sizes` (none given: 1e4 and 1e5); with a checkpoint
+// directory (of a `viscogas run` of an md case) instead, the speed from that state on (e.g.
+// the paper run's vortex phase). repeat: measurements of each configuration (taking turns);
+// best, median and worst printed.
 int bench_md(bool quick, const std::string& checkpoint_dir = "", int repeat = 1,
-             const std::vector<std::size_t>& sizes = {10000, 100000});
+             const std::vector<std::size_t>& sizes = {});
 }  // namespace viscogas::app
