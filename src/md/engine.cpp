@@ -1,5 +1,3 @@
-#include <emmintrin.h>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -112,9 +110,8 @@ void Engine::rebuild() {
   id_ = std::move(ids);
   around_ = {-m_ - 1, -m_, -m_ + 1, -1, 0, 1, m_ - 1, m_, m_ + 1};
   for (int r = 0; r < 3; ++r) inner_[r] = static_cast<unsigned>(std::max(m_ - 2 * r, 0));
-  Cell empty;
-  empty.fill(-1);
-  cells_.assign(static_cast<std::size_t>(m_) * m_, empty);
+  head_.assign(static_cast<std::size_t>(m_) * m_, -1);
+  next_.assign(n, -1);
   for (int i = 0; i < n; ++i) cell_insert(i, cell_of(p_[i]));
   u2_ = scaled_energy_sum();
   // Predict everything, then size the calendar by the mean time to the next event.
@@ -152,35 +149,16 @@ void Engine::cell_coords(double x, double y, int& cx, int& cy) const {
   cy = std::min(m_ - 1, std::max(0, static_cast<int>(y / cell_)));
 }
 
-// A cell's 4 slots hold its disks first, then -1: the sign bits of the slots (SSE2,
-// baseline x86-64) give the number of disks without a data-dependent branch, which
-// the varying occupancy would mispredict.
-namespace {
-__m128i load_slots(const std::array<std::int32_t, 4>& cell) {
-  return _mm_loadu_si128(reinterpret_cast<const __m128i*>(cell.data()));
-}
-int disks_in(__m128i slots) {
-  static constexpr std::int8_t kDisks[16] = {4, 0, 0, 0, 0, 0, 0, 0, 3, 0, 0, 0, 2, 0, 1, 0};
-  return kDisks[_mm_movemask_ps(_mm_castsi128_ps(slots))];
-}
-}  // namespace
-
+// A cell is a singly linked list: head_[c] its first disk, next_[i] the one after disk i.
 void Engine::cell_insert(int i, int c) {
-  auto& slots = cell(c);
-  const int n = disks_in(load_slots(slots));
-  if (n == kCellCapacity)
-    throw std::logic_error("md: more than 4 disks in one cell, so disks overlap");
-  slots[n] = i;
+  next_[i] = head_[c];
+  head_[c] = i;
 }
 
 void Engine::cell_remove(int i, int c) {
-  auto& slots = cell(c);
-  const __m128i v = load_slots(slots);
-  const int last = disks_in(v) - 1;
-  const int k =
-      __builtin_ctz(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(v, _mm_set1_epi32(i)))));
-  slots[k] = slots[last];
-  slots[last] = -1;
+  std::int32_t* link = &head_[c];
+  while (*link != i) link = &next_[*link];
+  *link = next_[i];
 }
 
 [[gnu::always_inline]] inline void Engine::advance(Particle& a) const {
@@ -216,21 +194,20 @@ void Engine::scan_cells(int i, const int* cells, int ncells, double xi, double y
                         Particle& best) const {
   // (Local pointers: the compiler cannot tell that the stores to `best` leave the vectors
   // alone, and would reload their addresses.)
-  const Cell* const cell = cells_.data();
+  const std::int32_t* const head = head_.data();
+  const std::int32_t* const next = next_.data();
   const Particle* const p = p_.data();
-  // Gather: each cell's 4 slots are copied whole, 16 bytes, and the count advances by the
-  // number of its disks.
-  alignas(16) int cand[9 * kCellCapacity];
+  // Gather the cells' disks from their lists (the links are in next_, 4 bytes a disk, not in
+  // the disks' own lines), then ask for all of them. No more than kCellCapacity disks fit in
+  // a cell without overlapping, so more than 9 x 4 candidates would mean overlapping disks.
+  constexpr int kMaxCandidates = 9 * kCellCapacity;
+  int cand[kMaxCandidates];
   int n = 0;
-  for (int k = 0; k < ncells; ++k) {
-    const __m128i slots = load_slots(cell[cells[k]]);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(cand + n), slots);
-    n += disks_in(slots);
-  }
-  // The first four without a loop (the slots after the last disk gathered are -1: disk 0
-  // is fetched instead), a loop only for the rest: its exit would be mispredicted.
-  for (int k = 0; k < 4; ++k) __builtin_prefetch(&p[std::max(cand[k], 0)]);
-  for (int k = 4; k < n; ++k) __builtin_prefetch(&p[cand[k]]);
+  for (int k = 0; k < ncells; ++k)
+    for (int j = head[cells[k]]; j >= 0; j = next[j]) cand[std::min(n++, kMaxCandidates - 1)] = j;
+  if (n > kMaxCandidates)
+    throw std::logic_error("md: more than 4 disks in one cell, so disks overlap");
+  for (int k = 0; k < n; ++k) __builtin_prefetch(&p[cand[k]]);
   const auto& a = p[i];
   const double s2 = sigma_ * sigma_, now = now_;
   for (int k = 0; k < n; ++k) {
@@ -496,7 +473,7 @@ RunStop Engine::run(std::uint64_t collisions, double t_max) {
 
 std::size_t Engine::memory_bytes() const {
   return p_.capacity() * sizeof(Particle) + id_.capacity() * sizeof(int) +
-         cells_.capacity() * sizeof(Cell) + queue_.memory_bytes();
+         (head_.capacity() + next_.capacity()) * sizeof(std::int32_t) + queue_.memory_bytes();
 }
 
 double Engine::physical_time() const {
@@ -523,8 +500,7 @@ double Engine::min_separation() const {
     const int cx = p_[i].cx, cy = p_[i].cy;
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx)
-        for (const int j : cell(cell_index(wrap(cx + dx), wrap(cy + dy)))) {
-          if (j < 0) break;
+        for (int j = cell(cell_index(wrap(cx + dx), wrap(cy + dy))); j >= 0; j = next_[j]) {
           if (j <= i) continue;
           double rx = p_[j].x - p_[i].x, ry = p_[j].y - p_[i].y;
           minimum_image(rx, ry);

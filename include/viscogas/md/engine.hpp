@@ -5,9 +5,9 @@
 //     v_i' = v_i - ((1 + eps)/2) ((v_i - v_j).e) e,   v_j' = v_j + ((1 + eps)/2) ((v_i - v_j).e) e,
 // eps = eps(g_physical) from the case's collision model (physics::CollisionModel).
 //
-// Algorithm (docs/md.md): cell lists with cells at least sigma wide, stored as fixed
-// arrays of at most 4 disks (no more non-overlapping disk centres fit in a square narrower
-// than sqrt(2) sigma); one predicted event per disk, its earliest collision or cell
+// Algorithm (docs/md.md): cell lists with cells at least sigma wide, stored as singly linked
+// lists (a 4-byte head per cell, a 4-byte link per disk: at N = 1e5 the data must stay
+// small to stay in the caches); one predicted event per disk, its earliest collision or cell
 // crossing, in the O(1) calendar queue of Paul, J. Comput. Phys. 221, 615 (2007)
 // (event_calendar.hpp); a predicted collision with partner j is valid only if j's collision
 // counter is unchanged (lazy invalidation); after a cell crossing the disk keeps its
@@ -18,8 +18,7 @@
 // memory; ids (the order of the initial state, of snapshots and checkpoints) are kept.
 // At N = 1e5 an event mostly waits for memory: the disk of the likely next event (the
 // calendar's next_hint()) is fetched during the current one, and the cells it will read
-// once that disk is in; cells are read as 16-byte vectors, and the random choices (wall,
-// direction, cell occupancy) are made without branches.
+// once that disk is in; the random choices (wall, direction) are made without branches.
 //
 // Keeping numbers O(1) over 27 decades of cooling: the engine integrates scaled velocities
 // u = v / S. When the scaled energy (kept up to date collision by collision) falls below
@@ -118,9 +117,8 @@ class Engine {
     std::int32_t partner;         // predicted collision partner, -1 if none
     std::uint32_t partner_count;  // the partner's count when it was predicted
   };
+  // No more non-overlapping disk centres fit in a cell (narrower than sqrt(2) sigma).
   static constexpr int kCellCapacity = 4;
-  using Cell = std::array<std::int32_t, kCellCapacity>;  // disks, then -1
-  static_assert(sizeof(Cell) == 16, "cells are read as one 16-byte vector");
 
   void load(const std::vector<Disk>& disks, const std::vector<std::uint64_t>& counts);
   void rebuild();
@@ -141,8 +139,8 @@ class Engine {
   void cell_coords(double x, double y, int& cx, int& cy) const;
   int cell_index(int cx, int cy) const { return cy * m_ + cx; }
   int cell_of(const Particle& a) const { return cell_index(a.cx, a.cy); }
-  Cell& cell(int c) { return cells_[c]; }
-  const Cell& cell(int c) const { return cells_[c]; }
+  // A cell's list head (what prefetches ask for; the lists are in head_ and next_).
+  const std::int32_t& cell(int c) const { return head_[c]; }
   int wrap(int c) const { return c < 0 ? c + m_ : (c >= m_ ? c - m_ : c); }  // periodic
   // Whether disk a's cell is at least r cells from the box edges: then the cells up to r
   // away are at fixed index offsets, without periodic wrapping (all but ~4r/m of cells).
@@ -163,7 +161,8 @@ class Engine {
   std::vector<int> id_;      // id of p_[k]
   int m_;                    // cells per side
   double cell_;
-  std::vector<Cell> cells_;          // row by row: cell(cell_index(cx, cy))
+  std::vector<std::int32_t> head_;   // row by row: first disk of cell(cell_index(cx, cy)), -1
+  std::vector<std::int32_t> next_;   // next disk in the same cell, -1
   std::array<int, 9> around_{};      // index offsets of the 3x3 cells around one, row by row
   std::array<unsigned, 3> inner_{};  // cells per side at least r from the edges: max(m - 2r, 0)
   EventCalendar queue_;
