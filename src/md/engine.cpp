@@ -109,6 +109,18 @@ void Engine::rebuild() {
   p_ = std::move(sorted);
   id_ = std::move(ids);
   around_ = {-m_ - 1, -m_, -m_ + 1, -1, 0, 1, m_ - 1, m_, m_ + 1};
+  // The union of the 3x3 cells around a cell and around its neighbour (dcx, dcy), row by row.
+  for (int dcy = -1; dcy <= 1; ++dcy)
+    for (int dcx = -1; dcx <= 1; ++dcx) {
+      Union& u = unions_[(dcy + 1) * 3 + dcx + 1];
+      u.cells = 0;
+      for (int y = std::min(0, dcy) - 1; y <= std::max(0, dcy) + 1; ++y)
+        for (int x = std::min(0, dcx) - 1; x <= std::max(0, dcx) + 1; ++x) {
+          u.offset[u.cells] = y * m_ + x;
+          u.near[u.cells++] = (std::abs(x) <= 1 && std::abs(y) <= 1) |
+                              (std::abs(x - dcx) <= 1 && std::abs(y - dcy) <= 1) << 1;
+        }
+    }
   for (int r = 0; r < 3; ++r) inner_[r] = static_cast<unsigned>(std::max(m_ - 2 * r, 0));
   head_.assign(static_cast<std::size_t>(m_) * m_, -1);
   next_.assign(n, -1);
@@ -212,29 +224,87 @@ void Engine::scan_cells(int i, const int* cells, int ncells, double xi, double y
   const double s2 = sigma_ * sigma_, now = now_;
   for (int k = 0; k < n; ++k) {
     // Disk i itself is among the candidates of find_collision: rx = ry = vx = vy = 0 exactly
-    // (the same expressions), so it is dropped as receding below, without a branch of its own.
+    // (the same expressions), so it is dropped as receding, without a branch of its own.
     const int j = cand[k];
     const auto& b = p[j];
     double rx = b.x + b.ux * (now - b.t) - xi, ry = b.y + b.uy * (now - b.t) - yi;
     if (!interior) minimum_image(rx, ry);
-    const double vx = b.ux - a.ux, vy = b.uy - a.uy;
-    const double bdot = rx * vx + ry * vy;
-    if (bdot >= 0.0) continue;  // receding
-    const double r2 = rx * rx + ry * ry;
-    double dt;
-    if (r2 <= s2) {
-      dt = 0.0;  // overlapping by round-off and approaching: collide at once
-    } else {
-      const double disc = bdot * bdot - (vx * vx + vy * vy) * (r2 - s2);
-      if (disc < 0.0) continue;
-      dt = (r2 - s2) / (-bdot + std::sqrt(disc));  // the smaller root, without cancellation
-    }
-    if (now + dt < best.coll_time) {
-      best.coll_time = now + dt;
-      best.partner = j;
-      best.partner_count = b.count;
+    pair_test(a, b, j, rx, ry, s2, now, best);
+  }
+}
+
+// Whether disk a (at separation rx, ry from it now) meets disk b = p_[j] before
+// best.coll_time: if so, that collision becomes a's prediction in best.
+[[gnu::always_inline]] inline void Engine::pair_test(const Particle& a, const Particle& b, int j,
+                                                     double rx, double ry, double s2, double now,
+                                                     Particle& best) {
+  const double vx = b.ux - a.ux, vy = b.uy - a.uy;
+  const double bdot = rx * vx + ry * vy;
+  if (bdot >= 0.0) return;  // receding
+  const double r2 = rx * rx + ry * ry;
+  double dt;
+  if (r2 <= s2) {
+    dt = 0.0;  // overlapping by round-off and approaching: collide at once
+  } else {
+    const double disc = bdot * bdot - (vx * vx + vy * vy) * (r2 - s2);
+    if (disc < 0.0) return;
+    dt = (r2 - s2) / (-bdot + std::sqrt(disc));  // the smaller root, without cancellation
+  }
+  if (now + dt < best.coll_time) {
+    best.coll_time = now + dt;
+    best.partner = j;
+    best.partner_count = b.count;
+  }
+}
+
+// After disks i and j collided: the predictions of both, as predict(i) then predict(j) make
+// them (the same candidates in the same order, so the same results bit for bit), but with
+// the cells of the two 3x3 neighbourhoods read once and their disks fetched together, and
+// each candidate's position computed once.
+void Engine::predict_pair(int i, int j) {
+  auto& a = p_[i];
+  auto& b = p_[j];
+  const int dcx = b.cx - a.cx, dcy = b.cy - a.cy;
+  // Away from the edges the union of the two neighbourhoods is one rectangle of 3-4 x 3-4
+  // cells at fixed offsets (touching disks are in the same or adjacent cells).
+  if (!away_from_edges(a, 2) || std::abs(dcx) > 1 || std::abs(dcy) > 1) {
+    predict(i);
+    predict(j);
+    return;
+  }
+  const std::int32_t* const head = head_.data();
+  const std::int32_t* const next = next_.data();
+  const Particle* const p = p_.data();
+  const Union& u = unions_[(dcy + 1) * 3 + dcx + 1];
+  const int ci = cell_of(a);
+  constexpr int kMaxCandidates = 16 * kCellCapacity;
+  int cand[kMaxCandidates];
+  unsigned char near[kMaxCandidates];
+  int n = 0;
+  for (int k = 0; k < u.cells; ++k) {
+    const unsigned char bits = u.near[k];
+    for (int c = head[ci + u.offset[k]]; c >= 0; c = next[c]) {
+      const int slot = std::min(n++, kMaxCandidates - 1);
+      cand[slot] = c;
+      near[slot] = bits;
     }
   }
+  if (n > kMaxCandidates)
+    throw std::logic_error("md: more than 4 disks in one cell, so disks overlap");
+  for (int k = 0; k < n; ++k) __builtin_prefetch(&p[cand[k]]);
+  // Both were just advanced to now_ by collide(): their positions now are x, y.
+  a.coll_time = b.coll_time = INFINITY;
+  a.partner = b.partner = -1;
+  const double s2 = sigma_ * sigma_, now = now_;
+  for (int k = 0; k < n; ++k) {
+    const int c = cand[k];
+    const auto& d = p[c];
+    const double x = d.x + d.ux * (now - d.t), y = d.y + d.uy * (now - d.t);
+    if (near[k] & 1) pair_test(a, d, c, x - a.x, y - a.y, s2, now, a);
+    if (near[k] & 2) pair_test(b, d, c, x - b.x, y - b.y, s2, now, b);
+  }
+  schedule(i);
+  schedule(j);
 }
 
 // The earliest collision of disk i from now_ with a disk in the 3x3 cells around it.
@@ -458,8 +528,7 @@ RunStop Engine::run(std::uint64_t collisions, double t_max) {
         continue;
       }
       collide(i, j);
-      predict(i);
-      predict(j);
+      predict_pair(i, j);
       if (u2_ < threshold) rescale();
     } else {
       int dx, dy;

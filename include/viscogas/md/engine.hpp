@@ -125,9 +125,12 @@ class Engine {
   void find_collision(int i);
   void predict(int i);
   void predict_after_crossing(int i, int dx, int dy);
+  void predict_pair(int i, int j);  // predict(i), then predict(j), after they collided
   // `interior`: disk i is away_from_edges(1), so no separation needs periodic wrapping.
   void scan_cells(int i, const int* cells, int ncells, double xi, double yi, bool interior,
                   Particle& best) const;
+  static void pair_test(const Particle& a, const Particle& b, int j, double rx, double ry,
+                        double s2, double now, Particle& best);
   void wall_distances(const Particle& a, double& rx, double& ry) const;
   double crossing_time(const Particle& a) const;
   void advance(Particle& a) const;
@@ -161,9 +164,17 @@ class Engine {
   std::vector<int> id_;      // id of p_[k]
   int m_;                    // cells per side
   double cell_;
-  std::vector<std::int32_t> head_;   // row by row: first disk of cell(cell_index(cx, cy)), -1
-  std::vector<std::int32_t> next_;   // next disk in the same cell, -1
-  std::array<int, 9> around_{};      // index offsets of the 3x3 cells around one, row by row
+  std::vector<std::int32_t> head_;  // row by row: first disk of cell(cell_index(cx, cy)), -1
+  std::vector<std::int32_t> next_;  // next disk in the same cell, -1
+  std::array<int, 9> around_{};     // index offsets of the 3x3 cells around one, row by row
+  // For predict_pair: the cells around two adjacent cells, as offsets from the first, with
+  // bit 0 set if around the first, bit 1 if around the second; by step (dcy + 1) * 3 + dcx + 1.
+  struct Union {
+    int cells;
+    std::array<int, 16> offset;
+    std::array<unsigned char, 16> near;
+  };
+  std::array<Union, 9> unions_{};
   std::array<unsigned, 3> inner_{};  // cells per side at least r from the edges: max(m - 2r, 0)
   EventCalendar queue_;
   double now_ = 0.0;          // epoch time
