@@ -62,13 +62,15 @@ def parse_seeds(spec):
 
 
 def status_of(run_dir):
-    """'completed', 'interrupted' (a checkpoint to resume from), or None (nothing usable)."""
-    summary = run_dir / "summary.json"
-    if summary.exists() and json.loads(summary.read_text()).get("status") == "completed":
-        return "completed"
+    """('completed', its summary), ('interrupted', None) if there is a checkpoint to resume
+    from, or (None, None) if nothing there is usable."""
+    path = run_dir / "summary.json"
+    summary = json.loads(path.read_text()) if path.exists() else {}
+    if summary.get("status") == "completed":
+        return "completed", summary
     if (run_dir / "checkpoint.bin").exists():
-        return "interrupted"
-    return None
+        return "interrupted", None
+    return None, None
 
 
 def run_seed(args, seed, run_dir):
@@ -78,12 +80,12 @@ def run_seed(args, seed, run_dir):
     cmd = [args.viscogas, "run", args.case, "--out", str(run_dir)] + overrides
     if args.quiet:
         cmd.append("--quiet")
-    state = status_of(run_dir)
+    state, summary = status_of(run_dir)
     if state == "completed":
         # Only if it is this seed's run of this case (viscogas checks that itself on --resume).
         wanted = subprocess.run([args.viscogas, "show", args.case] + overrides, check=True,
                                 capture_output=True, text=True).stdout
-        held = json.loads((run_dir / "summary.json").read_text())["resolved_case"]
+        held = summary["resolved_case"]
         if held.strip() != wanted.strip():
             sys.exit(f"md_ensemble: {run_dir} holds a run of another case or other --set "
                      "options; give another OUT_DIR")

@@ -110,7 +110,7 @@ int bench_md(bool quick, const std::string& checkpoint_dir, int repeat,
   const physics::ViscoelasticModel visco(physics::ViscoelasticParams{});
   fmt::print("homogeneous gas, phi = 0.2, after 10 collisions per particle melting the lattice:\n");
   std::vector<Config> configs;
-  const auto ns = sizes.empty() ? std::vector<std::size_t>{10000, 100000} : sizes;
+  const auto& ns = sizes.empty() ? kBenchMdSizes : sizes;
   for (const std::size_t n : ns) {
     for (const physics::CollisionModel* m : {static_cast<const physics::CollisionModel*>(&elastic),
                                              static_cast<const physics::CollisionModel*>(&visco)}) {

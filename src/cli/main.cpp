@@ -57,8 +57,9 @@ int main(int argc, char** argv) {
   std::vector<std::size_t> bench_sizes;
   bench
       ->add_option("--sizes", bench_sizes,
-                   "md: the numbers of disks of the homogeneous gas, e.g. 10000,30000,100000 "
-                   "(default 10000,100000)")
+                   fmt::format("md: the numbers of disks of the homogeneous gas, e.g. "
+                               "10000,30000,100000 (default {})",
+                               fmt::join(viscogas::app::kBenchMdSizes, ",")))
       ->delimiter(',')
       ->check(CLI::Range(std::size_t{100}, std::size_t{10000000}));
   app.add_subcommand("keys",

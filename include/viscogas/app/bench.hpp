@@ -5,7 +5,9 @@
 #include <vector>
 namespace viscogas::app {
 int bench_hydro(bool quick);
-// Homogeneous gas at N = each of `sizes` (none given: 1e4 and 1e5); with a checkpoint
+// The numbers of disks bench_md measures when given no sizes.
+inline const std::vector<std::size_t> kBenchMdSizes{10000, 100000};
+// Homogeneous gas at N = each of `sizes` (none given: kBenchMdSizes); with a checkpoint
 // directory (of a `viscogas run` of an md case) instead, the speed from that state on (e.g.
 // the paper run's vortex phase). repeat: measurements of each configuration (taking turns);
 // best, median and worst printed.
