@@ -192,7 +192,28 @@ TEST_CASE("output.snapshots must increase, for hydro and md alike", "[unit]") {
       FAIL("no error");
     } catch (const CaseError& e) {
       REQUIRE(e.diagnostics().size() == 1);
-      CHECK_THAT(e.diagnostics()[0].format(), Contains("output.snapshots: collision counts must increase"));
+      CHECK_THAT(e.diagnostics()[0].format(),
+                 Contains("output.snapshots: collision counts must increase"));
     }
   }
+}
+
+TEST_CASE("md: too few disks, or too dense for the initial square lattice, refused at check time",
+          "[unit]") {
+  const auto problems = [](const std::vector<std::string>& ov) {
+    try {
+      load_case("md-quick", ov);
+    } catch (const CaseError& e) {
+      return all_text(e.diagnostics());
+    }
+    return std::string();
+  };
+  CHECK_THAT(problems({"gas.N=15"}), Contains("gas.N: the md module needs at least 16 disks"));
+  // N = 1e4: a 100 x 100 lattice, spacing L/100 > sigma below phi = pi/4.
+  CHECK(problems({"gas.phi=0.78"}).empty());
+  CHECK_THAT(problems({"gas.phi=0.79"}), Contains("gas.phi: the md module starts from a square "
+                                                  "lattice of 100 x 100 sites"));
+  // N = 17: 5 x 5 sites, so phi < (pi/4) (sqrt(17)/5)^2 = 0.5341.
+  CHECK(problems({"gas.N=17", "gas.phi=0.53"}).empty());
+  CHECK_THAT(problems({"gas.N=17", "gas.phi=0.54"}), Contains("below phi = 0.5341"));
 }
