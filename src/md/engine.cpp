@@ -11,6 +11,11 @@ namespace {
 // Calendar bucket width: this many times the mean time to a disk's next event, divided by N
 // (about that many events per bucket); measured in `viscogas bench md`.
 constexpr double kEventsPerBucket = 2.0;
+
+// More candidates than kCellCapacity per cell: only possible with overlapping disks.
+[[noreturn]] void throw_overlap() {
+  throw std::logic_error("md: more than 4 disks in one cell, so disks overlap");
+}
 }  // namespace
 
 Engine::Engine(double box_side, double sigma, double mass, const physics::CollisionModel& model,
@@ -217,8 +222,7 @@ void Engine::scan_cells(int i, const int* cells, int ncells, double xi, double y
   int n = 0;
   for (int k = 0; k < ncells; ++k)
     for (int j = head[cells[k]]; j >= 0; j = next[j]) cand[std::min(n++, kMaxCandidates - 1)] = j;
-  if (n > kMaxCandidates)
-    throw std::logic_error("md: more than 4 disks in one cell, so disks overlap");
+  if (n > kMaxCandidates) throw_overlap();
   for (int k = 0; k < n; ++k) __builtin_prefetch(&p[cand[k]]);
   const auto& a = p[i];
   const double s2 = sigma_ * sigma_, now = now_;
@@ -289,8 +293,7 @@ void Engine::predict_pair(int i, int j) {
       near[slot] = bits;
     }
   }
-  if (n > kMaxCandidates)
-    throw std::logic_error("md: more than 4 disks in one cell, so disks overlap");
+  if (n > kMaxCandidates) throw_overlap();
   for (int k = 0; k < n; ++k) __builtin_prefetch(&p[cand[k]]);
   // Both were just advanced to now_ by collide(): their positions now are x, y.
   a.coll_time = b.coll_time = INFINITY;
