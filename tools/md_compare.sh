@@ -3,9 +3,10 @@
 # section was measured:
 #   1. same trajectories? md-quick to 40 collisions per particle with both; every dataset of
 #      results.h5 compared bit for bit (NaN-aware);
-#   2. speed: `viscogas bench md --quick` with A and B in turns, ROUNDS rounds, from a
-#      checkpoint directory (DIR/case.toml + DIR/checkpoint.bin of any md run) if given,
-#      else in the homogeneous gas (N = 1e4 and 1e5). Every round and the medians are
+#   2. speed: `viscogas bench md --quick` with A and B in turns (A first in odd rounds, B
+#      first in even ones), ROUNDS rounds, from a checkpoint directory (DIR/case.toml +
+#      DIR/checkpoint.bin of any md run) if given, else in the homogeneous gas (N = 1e4
+#      and 1e5). Every round and the medians are
 #      printed. This machine's speed changes by up to 2x within an hour, so compare only
 #      binaries measured in turns, and trust a difference only if most rounds agree.
 #
@@ -18,12 +19,12 @@ while getopts "r:c:" opt; do
   case $opt in
     r) rounds=$OPTARG ;;
     c) checkpoint=$OPTARG ;;
-    *) sed -n '2,13p' "$0" >&2; exit 2 ;;
+    *) sed -n '2,14p' "$0" >&2; exit 2 ;;
   esac
 done
 shift $((OPTIND - 1))
 if [ $# -ne 2 ] || [ ! -x "$1" ] || [ ! -x "$2" ]; then
-  sed -n '2,13p' "$0" >&2
+  sed -n '2,14p' "$0" >&2
   exit 2
 fi
 if [ -n "$checkpoint" ] && [ ! -f "$checkpoint/checkpoint.bin" ]; then
@@ -58,7 +59,11 @@ echo "== speed, $rounds rounds in turns${checkpoint:+, from $checkpoint}: collis
 args=(bench md --quick)
 [ -n "$checkpoint" ] && args+=(--checkpoint "$checkpoint")
 for r in $(seq "$rounds"); do
-  for x in a b; do
+  # A first in odd rounds, B first in even ones: the second binary of a round was measured
+  # up to 40% faster by order alone (docs/md.md, sixth session).
+  order="a b"
+  [ $((r % 2)) -eq 0 ] && order="b a"
+  for x in $order; do
     bin=${!x}
     rates=$("$bin" "${args[@]}" 2>/dev/null | awk '$1 ~ /^[0-9]+$/ {printf "%s ", $3}')
     echo "$x $rates" | tee -a "$work/rates"
