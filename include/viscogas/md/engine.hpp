@@ -12,7 +12,9 @@
 // (event_calendar.hpp); a predicted collision with partner j is valid only if j's collision
 // counter is unchanged (lazy invalidation); after a cell crossing the disk keeps its
 // predicted collision and looks only at the three cells that came into its 3x3
-// neighbourhood (Rapaport, "The Art of Molecular Dynamics Simulation", ch. 14); disks are
+// neighbourhood (Rapaport, "The Art of Molecular Dynamics Simulation", ch. 14); after a
+// collision both disks are predicted in one pass over their two neighbourhoods
+// (predict_pair, the same results as two predict() calls); disks are
 // advanced only when they take part in an event (each carries its own time). Disks are
 // stored in cell order, re-sorted at every resync(), so that neighbours are close in
 // memory; ids (the order of the initial state, of snapshots and checkpoints) are kept.
