@@ -2,10 +2,9 @@
 // output.modes are shared with hydro (schema_hydro.cpp).
 #include <fmt/format.h>
 
-#include <cmath>
-#include <numbers>
 #include <viscogas/cases/case.hpp>
 #include <viscogas/cases/schema.hpp>
+#include <viscogas/md/engine.hpp>
 
 namespace viscogas::cases {
 
@@ -60,16 +59,14 @@ void add_md_schema(Schema& s) {
            d.push_back({c.source().string(), "gas.N", "the md module needs at least 16 disks"});
            return;
          }
-         // The initial state is a square lattice of ceil(sqrt N)^2 sites filling the box
-         // (physics.md s.7); its spacing L / ceil(sqrt N) must exceed sigma, i.e.
-         // phi < (pi / 4) (sqrt N / ceil(sqrt N))^2.
-         const double root = std::sqrt(static_cast<double>(n)), side = std::ceil(root);
-         const double phi_max = std::numbers::pi / 4.0 * (root / side) * (root / side);
+         // The initial state is a square lattice filling the box (physics.md s.7).
+         const auto disks = static_cast<std::size_t>(n);
+         const double phi_max = md::initial_lattice_phi_limit(disks);
          if (c.get_float("gas.phi") >= phi_max)
            d.push_back({c.source().string(), "gas.phi",
                         fmt::format("the md module starts from a square lattice of {0} x {0} "
                                     "sites, which holds {1} disks only below phi = {2:.4f}",
-                                    side, n, phi_max)});
+                                    md::initial_lattice_side(disks), n, phi_max)});
        }});
 }
 

@@ -582,9 +582,19 @@ double Engine::min_separation() const {
   return best;
 }
 
+std::size_t initial_lattice_side(std::size_t n) {
+  return static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
+}
+
+double initial_lattice_phi_limit(std::size_t n) {
+  const double ratio =
+      std::sqrt(static_cast<double>(n)) / static_cast<double>(initial_lattice_side(n));
+  return std::numbers::pi / 4.0 * ratio * ratio;
+}
+
 std::vector<Disk> initial_disks(std::size_t n, double box_side, double sigma, double T0,
                                 double mass, std::uint64_t seed) {
-  const auto side = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
+  const std::size_t side = initial_lattice_side(n);
   const double a = box_side / side;
   if (a <= sigma) throw std::invalid_argument("md: too dense for the initial square lattice");
   std::mt19937_64 eng(seed);

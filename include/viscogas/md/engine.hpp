@@ -191,5 +191,9 @@ class Engine {
 // dynamics), Maxwellian velocities with total momentum exactly zero and E = T0 exactly.
 std::vector<Disk> initial_disks(std::size_t n, double box_side, double sigma, double T0,
                                 double mass, std::uint64_t seed);
+// That lattice has side x side sites, side = ceil(sqrt n); it holds n disks (spacing
+// L / side > sigma) below phi = (pi / 4) (sqrt n / side)^2.
+std::size_t initial_lattice_side(std::size_t n);
+double initial_lattice_phi_limit(std::size_t n);
 
 }  // namespace viscogas::md
