@@ -65,8 +65,13 @@ for r in $(seq "$rounds"); do
   [ $((r % 2)) -eq 0 ] && order="b a"
   for x in $order; do
     bin=${!x}
-    rates=$("$bin" "${args[@]}" 2>/dev/null | awk '$1 ~ /^[0-9]+$/ {printf "%s ", $3}')
-    echo "$x $rates" | tee -a "$work/rates"
+    out=$("$bin" "${args[@]}" 2>/dev/null)
+    rates=$(awk '$1 ~ /^[0-9]+$/ {printf "%s ", $3}' <<<"$out")
+    echo "$x $rates" >>"$work/rates"
+    # The memory latency the run began with, where the build prints it (viscogas bench md
+    # does since the eighth session): tells a slow hour from a slow engine.
+    mem=$(sed -n 's/^memory before: dependent loads //p' <<<"$out")
+    echo "$x $rates${mem:+  (memory: $mem)}"
   done
 done
 /usr/bin/python3 - "$work/rates" <<'PY'

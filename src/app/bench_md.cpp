@@ -10,8 +10,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <random>
+#include <string>
 #include <viscogas/app/bench.hpp>
 #include <viscogas/app/run.hpp>
 #include <viscogas/cases/case_physics.hpp>
@@ -20,6 +23,43 @@
 namespace viscogas::app {
 
 namespace {
+
+// The machine's memory latency now: nanoseconds per load in a chain of dependent loads
+// (each address read from the line before) over `bytes` of 64-byte lines in a random cyclic
+// order, as the md engine's accesses at large N are (the next disk, its cells, the disks in
+// them). On the virtual machines this was developed on, the latency jumps between 4 and
+// 8 MB (the share of the last-level cache the machine gets) and the jump moves with the
+// neighbours' load; printed with the rates so that rates of different hours can be told
+// apart from changes of the engine.
+double dependent_load_ns(std::size_t bytes) {
+  struct alignas(64) Line {
+    std::size_t next;
+  };
+  const std::size_t n = std::max<std::size_t>(bytes / sizeof(Line), 2);
+  std::vector<Line> lines(n);
+  // Sattolo's shuffle: a single cycle through all lines.
+  std::vector<std::size_t> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = k;
+  std::mt19937_64 rng(7);
+  for (std::size_t k = n - 1; k > 0; --k)
+    std::swap(order[k], order[std::uniform_int_distribution<std::size_t>(0, k - 1)(rng)]);
+  for (std::size_t k = 0; k < n; ++k) lines[order[k]].next = order[(k + 1) % n];
+  std::size_t at = order[0];
+  for (std::size_t k = 0; k < n; ++k) at = lines[at].next;  // touch every line once
+  const std::size_t steps = 1'000'000;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < steps; ++k) at = lines[at].next;
+  const double ns =
+      std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+  if (at == n) std::abort();  // never: keeps the chain from being optimised away
+  return ns / steps;
+}
+
+// One line: the latency in 1 MB (where the engine's data at N = 1e4 fit) and 12 MB (N = 1e5).
+std::string memory_latency() {
+  return fmt::format("dependent loads {:.0f} ns in 1 MB, {:.0f} ns in 12 MB",
+                     dependent_load_ns(std::size_t{1} << 20), dependent_load_ns(12u << 20));
+}
 
 // What one measurement found.
 struct MdSample {
@@ -64,7 +104,9 @@ void measure_all(const std::vector<Config>& configs, int repeat) {
   std::fflush(stdout);
   std::vector<std::vector<MdSample>> got(configs.size());
   for (int r = 0; r < repeat; ++r) {
-    if (repeat > 1) fmt::print(stderr, "bench md: round {} of {}\n", r + 1, repeat);
+    if (repeat > 1)
+      fmt::print(stderr, "bench md: round {} of {} (memory now: {})\n", r + 1, repeat,
+                 memory_latency());
     for (std::size_t c = 0; c < configs.size(); ++c) got[c].push_back(configs[c].sample());
   }
   for (std::size_t c = 0; c < configs.size(); ++c) {
@@ -87,6 +129,7 @@ void measure_all(const std::vector<Config>& configs, int repeat) {
 int bench_md(bool quick, const std::string& checkpoint_dir, int repeat,
              const std::vector<std::size_t>& sizes) {
   fmt::print("viscogas {} bench md: hard disks, one core\n", version());
+  fmt::print("memory before: {}\n", memory_latency());
   const int chunks = quick ? 2 : 10;
   if (!checkpoint_dir.empty()) {
     const auto c = cases::load_case((std::filesystem::path(checkpoint_dir) / "case.toml").string());
@@ -103,6 +146,7 @@ int bench_md(bool quick, const std::string& checkpoint_dir, int repeat,
                     return measure(e, chunks);
                   }}},
                 repeat);
+    fmt::print("memory after: {}\n", memory_latency());
     return 0;
   }
   physics::Gas gas;
@@ -123,6 +167,7 @@ int bench_md(bool quick, const std::string& checkpoint_dir, int repeat,
     }
   }
   measure_all(configs, repeat);
+  fmt::print("memory after: {}\n", memory_latency());
   fmt::print("target (issue 4): 1.5e6 collisions/s at N = 1e5, at most 256 bytes per particle\n");
   return 0;
 }

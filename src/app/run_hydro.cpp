@@ -100,9 +100,11 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
   hooks.should_stop = stop_requested;
   Progress progress(opts.quiet);
   const auto t0 = std::chrono::steady_clock::now();
-  if (!opts.quiet)
+  if (!opts.quiet) {
+    // Asked after every step, so the diagnostics are computed only for the reports that are
+    // printed (a line a second on a terminal, a line a minute in a log).
+    hooks.progress_due = [&] { return progress.due(); };
     hooks.progress = [&](const hydro::Diagnostics& d, double fraction) {
-      if (!progress.due()) return;
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       progress.report(
@@ -111,6 +113,7 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
                       c.name(), d.collisions, d.tau, d.energy_hcs, stepper->steps() / wall),
           fraction);
     };
+  }
   const hydro::RunResult r = hydro::run(*p.rhs, *stepper, y, p.settings, hooks);
   progress.finish();
   write_hydro_outputs(c, opts, od, p, r);

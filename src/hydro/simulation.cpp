@@ -80,7 +80,9 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
       d.collisions = collisions;
       d.time = rhs.frame().time(tau);
       const bool done = progress_of(d) >= 1.0 - 1e-14;
-      const bool report = hooks.progress && clock::now() - last_report > std::chrono::seconds(1);
+      const bool report = hooks.progress && (hooks.progress_due ? hooks.progress_due()
+                                                                : clock::now() - last_report >
+                                                                      std::chrono::seconds(1));
       if (record || done || report) {
         d = diagnose(rhs, tau, y, s.mode_indices);
         if (record || done) r.series.push_back(d);

@@ -36,8 +36,12 @@ struct RunResult {
 };
 
 struct RunHooks {
-  std::function<bool()> should_stop;                                  // checked every step
-  std::function<void(const Diagnostics&, double fraction)> progress;  // about once a second
+  std::function<bool()> should_stop;  // checked every step
+  // Progress reports: progress_due is asked after every step (it must be cheap); when it says
+  // yes, the full diagnostics of the current state go to progress. Without progress_due,
+  // progress is called about once a second.
+  std::function<bool()> progress_due;
+  std::function<void(const Diagnostics&, double fraction)> progress;
 };
 
 RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, const RunSettings& s,
