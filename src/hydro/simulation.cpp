@@ -8,7 +8,6 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
               const RunHooks& hooks) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
-  auto last_report = start;
   RunResult r;
   const auto& L = rhs.layout();
   double tau = 0.0;
@@ -80,18 +79,13 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
       d.collisions = collisions;
       d.time = rhs.frame().time(tau);
       const bool done = progress_of(d) >= 1.0 - 1e-14;
-      const bool report = hooks.progress && (hooks.progress_due ? hooks.progress_due()
-                                                                : clock::now() - last_report >
-                                                                      std::chrono::seconds(1));
+      const bool report = hooks.progress && hooks.progress_due && hooks.progress_due();
       if (record || done || report) {
         d = diagnose(rhs, tau, y, s.mode_indices);
         if (record || done) r.series.push_back(d);
       }
       take_snapshots(collisions);
-      if (report) {
-        hooks.progress(d, progress_of(d));
-        last_report = clock::now();
-      }
+      if (report) hooks.progress(d, progress_of(d));
     }
   } catch (const std::exception& e) {
     r.status = std::string("failed: ") + e.what();

@@ -16,6 +16,9 @@ expect() {  # expect CODE PATTERN -- command...
     echo "FAIL: '$*' output lacks: $pattern"; cat "$tmp/out"; fail=1
   fi
 }
+also() {  # also PATTERN: the output of the last expect holds it too
+  if ! grep -qF -- "$1" "$tmp/out"; then echo "FAIL: output lacks: $1"; cat "$tmp/out"; fail=1; fi
+}
 
 expect 0 "linear-shear" -- "$bin" list
 expect 0 "system = \"shear\"" -- "$bin" show linear-shear
@@ -34,7 +37,8 @@ expect 2 "exists and is not empty; pass --force" -- "$bin" run linear-shear --ou
 expect 0 "" -- "$bin" run linear-shear --quiet --force --set linear.samples=11 --set linear.tau_end=10.0 --out "$tmp/r"
 expect 2 "--resume is for md runs" -- "$bin" run linear-shear --resume "$tmp/r"
 expect 2 "no checkpoint to resume from" -- "$bin" run md-elastic --resume "$tmp/r"
-expect 0 "memory before: dependent loads" -- "$bin" bench md --quick
+expect 0 "collisions/s" -- "$bin" bench md --quick
+also "memory before: dependent loads"
 expect 0 "" -- "$bin" run md-quick --quiet --set gas.N=1000 --set md.end.value=20.0 --set md.checkpoint_interval=10.0 --out "$tmp/m"
 expect 0 "from the checkpoint in $tmp/m at C = 20 collisions per particle" -- "$bin" bench md --quick --checkpoint "$tmp/m"
 expect 0 "best, median, worst (2 runs)" -- "$bin" bench md --quick --repeat 2 --checkpoint "$tmp/m"

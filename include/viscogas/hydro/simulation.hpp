@@ -38,8 +38,7 @@ struct RunResult {
 struct RunHooks {
   std::function<bool()> should_stop;  // checked every step
   // Progress reports: progress_due is asked after every step (it must be cheap); when it says
-  // yes, the full diagnostics of the current state go to progress. Without progress_due,
-  // progress is called about once a second.
+  // yes, the full diagnostics of the current state go to progress. Both or neither.
   std::function<bool()> progress_due;
   std::function<void(const Diagnostics&, double fraction)> progress;
 };
