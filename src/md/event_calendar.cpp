@@ -12,33 +12,44 @@ void EventCalendar::reset(int n, double now, double width, int buckets) {
   width_ = width;
   inv_width_ = 1.0 / width;
   node_.assign(n, Node{INFINITY, -1, kNotQueued});
-  head_.assign(static_cast<std::size_t>(buckets_) + 1, -1);
+  head_.assign(static_cast<std::size_t>(buckets_), -1);
+  far_.clear();
   current_ = 0;
   current_ = bucket_of(now) == INT64_MAX ? 0 : bucket_of(now);
 }
 
-// Moves the overflow items that now fall inside the ring [current_, current_ + buckets_).
+// Moves the overflow items that now fall inside the ring [current_, current_ + buckets_),
+// newest first (as from a list with insertions at its head: ties keep the order they had
+// with such a list), and drops the entries no longer live.
 bool EventCalendar::refill_from_overflow() {
   bool moved = false;
-  for (int i = head_[buckets_]; i >= 0;) {
-    const int next = node_[i].next;
-    const std::int64_t b = bucket_of(node_[i].time);
+  for (std::size_t k = far_.size(); k-- > 0;) {
+    if (!live(k)) continue;
+    const std::int64_t b = bucket_of(far_[k].time);
     if (b - current_ < buckets_) {
-      unlink(i);
-      link(i, static_cast<int>(std::max(b, current_) & (buckets_ - 1)));
+      link(far_[k].item, static_cast<int>(std::max(b, current_) & (buckets_ - 1)));
       moved = true;
     }
-    i = next;
   }
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < far_.size(); ++k)
+    if (live(k)) {
+      node_[far_[k].item].next = static_cast<int>(kept);
+      far_[kept++] = far_[k];
+    }
+  far_.resize(kept);
   return moved;
 }
 
 // The ring is empty: make the bucket of the earliest overflow item current.
 bool EventCalendar::jump_to_overflow() {
   std::int64_t first = INT64_MAX;
-  for (int i = head_[buckets_]; i >= 0; i = node_[i].next)
-    first = std::min(first, bucket_of(node_[i].time));
-  if (first == INT64_MAX) return false;
+  for (std::size_t k = 0; k < far_.size(); ++k)
+    if (live(k)) first = std::min(first, bucket_of(far_[k].time));
+  if (first == INT64_MAX) {
+    far_.clear();  // all dead
+    return false;
+  }
   current_ = first;
   refill_from_overflow();
   return true;

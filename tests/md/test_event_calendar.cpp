@@ -97,3 +97,27 @@ TEST_CASE("md event calendar: an item moved in from the overflow after an empty 
   CHECK(q.top() == 0);
   CHECK(q.time(0) == 65.5);
 }
+
+TEST_CASE("md event calendar: overflow entries left by erasing are never taken for live ones",
+          "[unit]") {
+  // The overflow is an array whose erased entries stay until the next lap's scan. An item
+  // rescheduled many times beyond the ring, to the same time too, must come out once, at
+  // its last time.
+  EventCalendar q;
+  q.reset(3, 0.0, 1.0, 8);
+  for (int rep = 0; rep < 1000; ++rep) {
+    q.update(0, 20.5);                // the same far time again and again
+    q.update(1, 30.0 + 0.001 * rep);  // a new far time each round
+    q.update(2, rep % 2 ? INFINITY : 40.0);
+  }
+  q.update(2, 5.5);  // from the overflow into the ring
+  CHECK(q.top() == 2);
+  q.pop();
+  CHECK(q.top() == 0);
+  CHECK(q.time(0) == 20.5);
+  q.pop();
+  CHECK(q.top() == 1);
+  CHECK(q.time(1) == Approx(30.999));
+  q.pop();
+  CHECK(q.top() == -1);
+}

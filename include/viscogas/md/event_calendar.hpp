@@ -4,14 +4,16 @@
 // simulations", J. Comput. Phys. 221, 615 (2007).
 //
 // Each of n items (disks) has at most one time. Time is cut into buckets of width w; bucket
-// b = floor(t / w) holds the items whose time falls in [b w, (b + 1) w), as a doubly linked
-// list. Only the `buckets` buckets from the current one on are kept as lists (a ring);
-// items further in the future wait in an overflow list, which is scanned each time the
-// current bucket passes a multiple of `buckets` (an item inserted there lies at least
-// `buckets` buckets ahead, so it is moved in before its bucket becomes current). top()
-// scans the current bucket for its earliest item; with w set so that a bucket holds about
-// one to two items, that costs a few comparisons. Ties are broken by list order, which
-// depends only on the sequence of calls: the queue is deterministic.
+// b = floor(t / w) holds the items whose time falls in [b w, (b + 1) w), as a singly linked
+// list (an insert writes only the bucket head and the item's own node; an erase walks its
+// bucket, about two items, to the item). Only the `buckets` buckets from the current one on
+// are kept as lists (a ring); items further in the future wait in an overflow array, which
+// is scanned each time the current bucket passes a multiple of `buckets` (an item inserted
+// there lies at least `buckets` buckets ahead, so it is moved in before its bucket becomes
+// current); an erased item's overflow entry is left there, dead, until that scan drops it.
+// top() scans the current bucket for its earliest item; with w set so that a bucket holds
+// about one to two items, that costs a few comparisons. Ties are broken by list order,
+// which depends only on the sequence of calls: the queue is deterministic.
 //
 // The owner must never insert a time earlier than the time of the last top() (events are
 // never scheduled in the past); such a time would be put into the current bucket.
@@ -43,16 +45,25 @@ class EventCalendar {
   double time(int i) const { return node_[i].time; }
   double width() const { return width_; }
   std::size_t memory_bytes() const {
-    return node_.capacity() * sizeof(Node) + head_.capacity() * sizeof(int);
+    return node_.capacity() * sizeof(Node) + head_.capacity() * sizeof(int) +
+           far_.capacity() * sizeof(Far);
   }
 
  private:
   struct Node {
     double time;
-    int next;  // -1: last in its list
-    int prev;  // >= 0: previous item; < 0: first in list -prev - 1; kNotQueued: in no list
+    int next;  // in a ring bucket: the next item (-1: the last); in the overflow: its entry
+    int list;  // the ring bucket it is in, kOverflow, or kNotQueued
   };
-  static constexpr int kNotQueued = -2147483647 - 1;
+  struct Far {  // an overflow entry: live while its item is in the overflow and names it
+    double time;
+    int item;
+  };
+  bool live(std::size_t k) const {
+    const Node& nd = node_[far_[k].item];
+    return nd.list == kOverflow && nd.next == static_cast<int>(k);
+  }
+  static constexpr int kNotQueued = -1, kOverflow = -2;
   std::int64_t bucket_of(double t) const;
   void link(int i, int list);
   void unlink(int i);
@@ -61,7 +72,8 @@ class EventCalendar {
   int earliest_ahead() const;
 
   std::vector<Node> node_;
-  std::vector<int> head_;     // lists 0..buckets-1: the ring; list `buckets`: overflow
+  std::vector<int> head_;     // the ring's buckets, singly linked lists
+  std::vector<Far> far_;      // the overflow, in insertion order; erased entries stay till a refill
   int buckets_ = 0;           // a power of two
   std::int64_t current_ = 0;  // absolute index of the current bucket
   int top_ = -1;              // what top() returned last
@@ -79,33 +91,37 @@ inline std::int64_t EventCalendar::bucket_of(double t) const {
 
 inline void EventCalendar::link(int i, int list) {
   Node& nd = node_[i];
-  nd.prev = -list - 1;
+  nd.list = list;
   nd.next = head_[list];
-  if (nd.next >= 0) node_[nd.next].prev = i;
   head_[list] = i;
 }
 
+// Takes i out of its ring bucket (buckets hold about two items: a short walk).
 inline void EventCalendar::unlink(int i) {
   Node& nd = node_[i];
-  if (nd.next >= 0) node_[nd.next].prev = nd.prev;
-  if (nd.prev >= 0)
-    node_[nd.prev].next = nd.next;
-  else
-    head_[-nd.prev - 1] = nd.next;
-  nd.prev = kNotQueued;
+  int* at = &head_[nd.list];
+  while (*at != i) at = &node_[*at].next;
+  *at = nd.next;
+  nd.list = kNotQueued;
 }
 
 inline void EventCalendar::insert(int i, double t) {
   node_[i].time = t;
   const std::int64_t b = std::max(current_, bucket_of(t));
-  if (b - current_ < buckets_)
+  if (b - current_ < buckets_) {
     link(i, static_cast<int>(b & (buckets_ - 1)));
-  else
-    link(i, buckets_);
+  } else {
+    node_[i].list = kOverflow;
+    node_[i].next = static_cast<int>(far_.size());
+    far_.push_back({t, i});
+  }
 }
 
 inline void EventCalendar::erase(int i) {
-  if (node_[i].prev != kNotQueued) unlink(i);
+  if (node_[i].list >= 0)
+    unlink(i);
+  else
+    node_[i].list = kNotQueued;  // an overflow entry of i is now stale
 }
 
 inline int EventCalendar::top() {
