@@ -25,16 +25,16 @@ bool EventCalendar::refill_from_overflow() {
   bool moved = false;
   for (std::size_t k = far_.size(); k-- > 0;) {
     if (!live(k)) continue;
-    const std::int64_t b = bucket_of(far_[k].time);
+    const std::int64_t b = bucket_of(node_[far_[k]].time);
     if (b - current_ < buckets_) {
-      link(far_[k].item, static_cast<int>(std::max(b, current_) & (buckets_ - 1)));
+      link(far_[k], static_cast<int>(std::max(b, current_) & (buckets_ - 1)));
       moved = true;
     }
   }
   std::size_t kept = 0;
   for (std::size_t k = 0; k < far_.size(); ++k)
     if (live(k)) {
-      node_[far_[k].item].next = static_cast<int>(kept);
+      node_[far_[k]].next = static_cast<int>(kept);
       far_[kept++] = far_[k];
     }
   far_.resize(kept);
@@ -45,7 +45,7 @@ bool EventCalendar::refill_from_overflow() {
 bool EventCalendar::jump_to_overflow() {
   std::int64_t first = INT64_MAX;
   for (std::size_t k = 0; k < far_.size(); ++k)
-    if (live(k)) first = std::min(first, bucket_of(far_[k].time));
+    if (live(k)) first = std::min(first, bucket_of(node_[far_[k]].time));
   if (first == INT64_MAX) {
     far_.clear();  // all dead
     return false;

@@ -46,7 +46,7 @@ class EventCalendar {
   double width() const { return width_; }
   std::size_t memory_bytes() const {
     return node_.capacity() * sizeof(Node) + head_.capacity() * sizeof(int) +
-           far_.capacity() * sizeof(Far);
+           far_.capacity() * sizeof(int);
   }
 
  private:
@@ -55,12 +55,9 @@ class EventCalendar {
     int next;  // in a ring bucket: the next item (-1: the last); in the overflow: its entry
     int list;  // the ring bucket it is in, kOverflow, or kNotQueued
   };
-  struct Far {  // an overflow entry: live while its item is in the overflow and names it
-    double time;
-    int item;
-  };
+  // far_[k] is live while its item is in the overflow and its node names entry k.
   bool live(std::size_t k) const {
-    const Node& nd = node_[far_[k].item];
+    const Node& nd = node_[far_[k]];
     return nd.list == kOverflow && nd.next == static_cast<int>(k);
   }
   static constexpr int kNotQueued = -1, kOverflow = -2;
@@ -72,8 +69,9 @@ class EventCalendar {
   int earliest_ahead() const;
 
   std::vector<Node> node_;
-  std::vector<int> head_;     // the ring's buckets, singly linked lists
-  std::vector<Far> far_;      // the overflow, in insertion order; erased entries stay till a refill
+  std::vector<int> head_;  // the ring's buckets, singly linked lists
+  // The overflow's items in insertion order; dead entries stay until the next refill.
+  std::vector<int> far_;
   int buckets_ = 0;           // a power of two
   std::int64_t current_ = 0;  // absolute index of the current bucket
   int top_ = -1;              // what top() returned last
@@ -113,7 +111,7 @@ inline void EventCalendar::insert(int i, double t) {
   } else {
     node_[i].list = kOverflow;
     node_[i].next = static_cast<int>(far_.size());
-    far_.push_back({t, i});
+    far_.push_back(i);
   }
 }
 
