@@ -91,7 +91,8 @@ struct Config {
   std::function<MdSample()> sample;  // builds a fresh engine and measures it
 };
 
-// Measures every configuration `repeat` times, in turns, and prints one row each.
+// Measures every configuration `repeat` times, in turns, and prints one row each, then the
+// memory latency after them.
 void measure_all(const std::vector<Config>& configs, int repeat) {
   if (repeat == 1) {
     fmt::print("{:>8} {:>14} {:>16} {:>18} {:>16} {:>18}\n", "N", "model", "collisions/s",
@@ -122,6 +123,7 @@ void measure_all(const std::vector<Config>& configs, int repeat) {
                rate, m.bytes_per_particle, repeat == 1 ? 18 : 16, m.stale, m.crossings,
                repeat == 1 ? 18 : 16);
   }
+  fmt::print("memory after: {}\n", memory_latency());
 }
 
 }  // namespace
@@ -146,7 +148,6 @@ int bench_md(bool quick, const std::string& checkpoint_dir, int repeat,
                     return measure(e, chunks);
                   }}},
                 repeat);
-    fmt::print("memory after: {}\n", memory_latency());
     return 0;
   }
   physics::Gas gas;
@@ -167,7 +168,6 @@ int bench_md(bool quick, const std::string& checkpoint_dir, int repeat,
     }
   }
   measure_all(configs, repeat);
-  fmt::print("memory after: {}\n", memory_latency());
   fmt::print("target (issue 4): 1.5e6 collisions/s at N = 1e5, at most 256 bytes per particle\n");
   return 0;
 }
