@@ -61,6 +61,7 @@ class EventCalendar {
     return nd.list == kOverflow && nd.next == static_cast<int>(k);
   }
   static constexpr int kNotQueued = -1, kOverflow = -2;
+  static constexpr int kPrefetchAhead = 3;  // see top()
   std::int64_t bucket_of(double t) const;
   void link(int i, int list);
   void unlink(int i);
@@ -146,6 +147,12 @@ inline int EventCalendar::top() {
       // following few: likely the next top().
       if (second < 0) second = earliest_ahead();
       next_ = second;
+      // The bucket kPrefetchAhead ahead becomes the hint's bucket some events from now (a
+      // bucket holds about two): its first item's node, a random line at large n, is asked
+      // for now, so that earliest_ahead() finds it in the cache then (tenth session: +3% at
+      // N = 1e5 in the vortex phase; 2 or 4 buckets ahead measured no better).
+      const int ahead = head_[(current_ + kPrefetchAhead) & mask];
+      if (ahead >= 0) __builtin_prefetch(&node_[ahead]);
       return top_ = best;
     }
     if (++empty > buckets_) {  // a whole turn without an item: the ring is empty
