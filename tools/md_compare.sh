@@ -8,7 +8,8 @@
 #      DIR/checkpoint.bin of any md run) if given, else in the homogeneous gas (N = 1e4
 #      and 1e5). Every round and the medians are
 #      printed. This machine's speed changes by up to 2x within an hour, so compare only
-#      binaries measured in turns, and trust a difference only if most rounds agree.
+#      binaries measured in turns, and trust a difference only if most rounds agree; for
+#      differences under ~10%, tools/md_ab.sh (both side by side on one core) is sharper.
 #
 # usage: tools/md_compare.sh [-r ROUNDS] [-c CHECKPOINT_DIR] BINARY_A BINARY_B
 #   e.g. cp build/viscogas /tmp/vg_old; (change, rebuild); tools/md_compare.sh /tmp/vg_old build/viscogas
@@ -19,12 +20,12 @@ while getopts "r:c:" opt; do
   case $opt in
     r) rounds=$OPTARG ;;
     c) checkpoint=$OPTARG ;;
-    *) sed -n '2,14p' "$0" >&2; exit 2 ;;
+    *) sed -n '2,15p' "$0" >&2; exit 2 ;;
   esac
 done
 shift $((OPTIND - 1))
 if [ $# -ne 2 ] || [ ! -x "$1" ] || [ ! -x "$2" ]; then
-  sed -n '2,14p' "$0" >&2
+  sed -n '2,15p' "$0" >&2
   exit 2
 fi
 if [ -n "$checkpoint" ] && [ ! -f "$checkpoint/checkpoint.bin" ]; then
