@@ -20,12 +20,12 @@ while getopts "r:c:" opt; do
   case $opt in
     r) rounds=$OPTARG ;;
     c) checkpoint=$OPTARG ;;
-    *) sed -n '2,15p' "$0" >&2; exit 2 ;;
+    *) sed -n '2,/^set /{/^set /!p}' "$0" >&2; exit 2 ;;
   esac
 done
 shift $((OPTIND - 1))
 if [ $# -ne 2 ] || [ ! -x "$1" ] || [ ! -x "$2" ]; then
-  sed -n '2,15p' "$0" >&2
+  sed -n '2,/^set /{/^set /!p}' "$0" >&2
   exit 2
 fi
 if [ -n "$checkpoint" ] && [ ! -f "$checkpoint/checkpoint.bin" ]; then
