@@ -105,7 +105,7 @@ void measure_all(const std::vector<Config>& configs, int repeat) {
   std::fflush(stdout);
   std::vector<std::vector<MdSample>> got(configs.size());
   for (int r = 0; r < repeat; ++r) {
-    if (repeat > 1)
+    if (r > 0)  // (the first round starts right after "memory before")
       fmt::print(stderr, "bench md: round {} of {} (memory now: {})\n", r + 1, repeat,
                  memory_latency());
     for (std::size_t c = 0; c < configs.size(); ++c) got[c].push_back(configs[c].sample());
