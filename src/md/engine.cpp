@@ -540,7 +540,9 @@ RunStop Engine::run(std::uint64_t collisions, double t_max) {
     queue_.pop();
     // Software pipeline: the disk of the likely next event is fetched while this one is
     // processed, and its cells once it has arrived (at N = 1e5 an event is mostly waiting for
-    // memory, each step needing the one before).
+    // memory, each step needing the one before): after this event's disks have moved, before
+    // their predictions (eleventh session: +1-2% in the vortex phase over asking for them at the
+    // end of the event; before this event's own moves measured the same as after them).
     const int next = queue_.next_hint();
     if (next >= 0) __builtin_prefetch(&p_[next]);
     now_ = t;
@@ -553,14 +555,15 @@ RunStop Engine::run(std::uint64_t collisions, double t_max) {
         continue;
       }
       collide(i, j);
+      if (next >= 0) prefetch_event(next);
       predict_pair(i, j);
       if (u2_ < threshold) rescale();
     } else {
       int dx, dy;
       cross_cell(i, dx, dy);
+      if (next >= 0) prefetch_event(next);
       predict_after_crossing(i, dx, dy);
     }
-    if (next >= 0) prefetch_event(next);
   }
   return RunStop::kCollisions;
 }
