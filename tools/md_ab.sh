@@ -21,6 +21,7 @@
 #   -n SIZES: the homogeneous gas of these sizes (bench md --sizes), default 100000.
 #   e.g. cp build/viscogas /tmp/vg_old; (change, rebuild); tools/md_ab.sh -c /tmp/ck /tmp/vg_old build/viscogas
 set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/md_args.sh"
 rounds=5 slice=0.5 checkpoint= sizes=100000 repeat=2
 while getopts "r:s:c:n:k:" opt; do
   case $opt in
@@ -29,18 +30,11 @@ while getopts "r:s:c:n:k:" opt; do
     c) checkpoint=$OPTARG ;;
     n) sizes=$OPTARG ;;
     k) repeat=$OPTARG ;;
-    *) sed -n '2,/^set /{/^set /!p}' "$0" >&2; exit 2 ;;
+    *) usage ;;
   esac
 done
 shift $((OPTIND - 1))
-if [ $# -ne 2 ] || [ ! -x "$1" ] || [ ! -x "$2" ]; then
-  sed -n '2,/^set /{/^set /!p}' "$0" >&2
-  exit 2
-fi
-if [ -n "$checkpoint" ] && [ ! -f "$checkpoint/checkpoint.bin" ]; then
-  echo "md_ab: no checkpoint.bin in $checkpoint" >&2
-  exit 2
-fi
+check_builds md_ab "$checkpoint" "$@"
 a=$1 b=$2
 core=$(($(nproc) - 1))
 work=$(mktemp -d)

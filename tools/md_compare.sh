@@ -14,24 +14,18 @@
 # usage: tools/md_compare.sh [-r ROUNDS] [-c CHECKPOINT_DIR] BINARY_A BINARY_B
 #   e.g. cp build/viscogas /tmp/vg_old; (change, rebuild); tools/md_compare.sh /tmp/vg_old build/viscogas
 set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/md_args.sh"
 rounds=3
 checkpoint=
 while getopts "r:c:" opt; do
   case $opt in
     r) rounds=$OPTARG ;;
     c) checkpoint=$OPTARG ;;
-    *) sed -n '2,/^set /{/^set /!p}' "$0" >&2; exit 2 ;;
+    *) usage ;;
   esac
 done
 shift $((OPTIND - 1))
-if [ $# -ne 2 ] || [ ! -x "$1" ] || [ ! -x "$2" ]; then
-  sed -n '2,/^set /{/^set /!p}' "$0" >&2
-  exit 2
-fi
-if [ -n "$checkpoint" ] && [ ! -f "$checkpoint/checkpoint.bin" ]; then
-  echo "md_compare: no checkpoint.bin in $checkpoint" >&2
-  exit 2
-fi
+check_builds md_compare "$checkpoint" "$@"
 a=$1 b=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
