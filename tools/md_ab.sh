@@ -10,8 +10,12 @@
 # whatever the machine does in a minute, it does to both. The speed of each is its work
 # over the CPU time it used (the bench's own rates count the stopped time too and are not
 # used), so B/A = CPU time of A / CPU time of B, per round and the median over the rounds.
-# The CPU times include the bench's checkpoint loading and memory probes, the same for
-# both. A build against itself reads 0.99-1.02 (docs/md.md, tenth session). It does not
+# The CPU time is the one the bench prints as "engine CPU seconds" (the measured engine
+# work alone); for builds from before that line (twelfth session), for both, the whole
+# process's, checkpoint loading and the bench's memory probes included (a change that
+# speeds up the probes, such as huge pages from a malloc tunable, then looks faster).
+# A build against itself reads 0.99-1.02 on the process CPU time (tenth session) and
+# 1.003-1.010 on the engine's (twelfth; docs/md.md). It does not
 # check trajectories: tools/md_compare.sh does.
 #
 # usage: tools/md_ab.sh [-r ROUNDS] [-s SLICE] [-k REPEAT] [-c CHECKPOINT_DIR | -n SIZES] BINARY_A BINARY_B
@@ -77,9 +81,18 @@ for r in $(seq "$rounds"); do
   declare -A cpu=()
   for x in a b; do
     wait "${timer[$x]}" || { echo "md_ab: $x failed:"; cat "$work/$x.out"; exit 1; }
-    cpu[$x]=$(awk 'END {printf "%.2f", $1 + $2}' "$work/$x.cpu")
   done
-  echo "round $r: CPU seconds A ${cpu[a]}, B ${cpu[b]}; B/A speed $(awk -v a="${cpu[a]}" -v b="${cpu[b]}" 'BEGIN {printf "%.3f", a / b}')" |
+  # The engine's own CPU time if both printed it, else the processes'.
+  what=engine
+  for x in a b; do grep -q "^engine CPU seconds: " "$work/$x.out" || what=process; done
+  for x in a b; do
+    if [ $what = engine ]; then
+      cpu[$x]=$(awk '/^engine CPU seconds: / {printf "%.3f", $4}' "$work/$x.out")
+    else
+      cpu[$x]=$(awk 'END {printf "%.2f", $1 + $2}' "$work/$x.cpu")
+    fi
+  done
+  echo "round $r: $what CPU seconds A ${cpu[a]}, B ${cpu[b]}; B/A speed $(awk -v a="${cpu[a]}" -v b="${cpu[b]}" 'BEGIN {printf "%.3f", a / b}')" |
     tee -a "$work/rounds"
   unset pid timer cpu
 done

@@ -5,12 +5,17 @@
 // The speed of a shared machine varies from one minute to the next (here by up to 40%), so
 // with --repeat R every configuration is measured R times, the configurations taking turns,
 // and the best, median and worst rate are printed.
+//
+// The line "engine CPU seconds" gives the processor time of the measured engine work
+// alone (no setup, no melting of the lattice, no memory probes): tools/md_ab.sh compares
+// two builds by it.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <functional>
 #include <random>
@@ -61,9 +66,17 @@ std::string memory_latency() {
                      dependent_load_ns(std::size_t{1} << 20), dependent_load_ns(12u << 20));
 }
 
+// Processor time of this process so far, seconds.
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 // What one measurement found.
 struct MdSample {
   double rate, bytes_per_particle, stale, crossings;
+  double cpu;  // processor seconds of the measured engine work
 };
 
 // Collisions per second over `chunks` x 10 collisions per particle from where e is,
@@ -73,16 +86,18 @@ MdSample measure(md::Engine& e, int chunks) {
   const auto n = e.size();
   const auto c0 = e.stats().collisions, s0 = e.stats().invalid_events,
              x0 = e.stats().cell_crossings;
+  const double cpu0 = cpu_seconds();
   const auto t0 = clock::now();
   for (int k = 0; k < chunks; ++k) {
     e.run(10 * n / 2);
     e.resync();
   }
   const double secs = std::chrono::duration<double>(clock::now() - t0).count();
+  const double cpu = cpu_seconds() - cpu0;
   const auto done = static_cast<double>(e.stats().collisions - c0);
   return {done / secs, static_cast<double>(e.memory_bytes()) / n,
           static_cast<double>(e.stats().invalid_events - s0) / done,
-          static_cast<double>(e.stats().cell_crossings - x0) / done};
+          static_cast<double>(e.stats().cell_crossings - x0) / done, cpu};
 }
 
 struct Config {
@@ -124,6 +139,11 @@ void measure_all(const std::vector<Config>& configs, int repeat) {
                repeat == 1 ? 18 : 16);
   }
   fmt::print("memory after: {}\n", memory_latency());
+  double cpu = 0;
+  for (const auto& s : got)
+    for (const auto& m : s) cpu += m.cpu;
+  fmt::print("engine CPU seconds: {:.3f} (the {} measurements above, without setup and probes)\n",
+             cpu, configs.size() * static_cast<std::size_t>(repeat));
 }
 
 }  // namespace

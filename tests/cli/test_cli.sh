@@ -42,6 +42,8 @@ also "memory before: dependent loads"
 expect 0 "" -- "$bin" run md-quick --quiet --set gas.N=1000 --set md.end.value=20.0 --set md.checkpoint_interval=10.0 --out "$tmp/m"
 expect 0 "from the checkpoint in $tmp/m at C = 20 collisions per particle" -- "$bin" bench md --quick --checkpoint "$tmp/m"
 expect 0 "best, median, worst (2 runs)" -- "$bin" bench md --quick --repeat 2 --checkpoint "$tmp/m"
+also "engine CPU seconds: "
+also "(the 2 measurements above, without setup and probes)"
 expect 2 "no checkpoint to resume from" -- "$bin" bench md --checkpoint "$tmp/r"
 expect 2 "options of bench md" -- "$bin" bench hydro --repeat 2
 expect 0 "    2000   viscoelastic" -- "$bin" bench md --quick --sizes 500,2000
