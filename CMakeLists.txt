@@ -49,13 +49,15 @@ target_link_libraries(viscogas_linear PUBLIC viscogas_physics Eigen3::Eigen SUND
                       SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 
 viscogas_library(hydro src/hydro/grid.cpp src/hydro/frame.cpp src/hydro/transport.cpp src/hydro/rhs.cpp
-                 src/hydro/time_steppers.cpp src/hydro/initial.cpp src/hydro/diagnostics.cpp
+                 src/hydro/time_steppers.cpp src/hydro/arkode_imex.cpp src/hydro/implicit_jacobian.cpp
+                 src/hydro/initial.cpp src/hydro/diagnostics.cpp
                  src/hydro/simulation.cpp src/hydro/viscous_stress.cpp
                  src/hydro/effects/registry.cpp src/hydro/effects/advection.cpp src/hydro/effects/pressure.cpp
                  src/hydro/effects/viscosity.cpp src/hydro/effects/viscous_heating.cpp
                  src/hydro/effects/heat_conduction.cpp src/hydro/effects/density_heat_flux.cpp
                  src/hydro/effects/cooling.cpp)
-target_link_libraries(viscogas_hydro PUBLIC viscogas_physics SUNDIALS::arkode SUNDIALS::nvecserial)
+target_link_libraries(viscogas_hydro PUBLIC viscogas_physics SUNDIALS::arkode SUNDIALS::nvecserial
+                      SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu)
 
 viscogas_library(md src/md/engine.cpp src/md/event_calendar.cpp)
 target_link_libraries(viscogas_md PUBLIC viscogas_physics)
@@ -70,7 +72,7 @@ target_link_libraries(viscogas_cases PUBLIC viscogas_physics viscogas_hydro visc
 target_compile_definitions(viscogas_cases PRIVATE VISCOGAS_SOURCE_CASES_DIR="${CMAKE_SOURCE_DIR}/cases")
 
 viscogas_library(app src/app/run.cpp src/app/run_linear.cpp src/app/run_hydro.cpp src/app/run_md.cpp src/app/interrupt.cpp src/app/progress.cpp
-                 src/app/bench_hydro.cpp src/app/bench_md.cpp)
+                 src/app/bench_hydro.cpp src/app/bench_work_precision.cpp src/app/bench_md.cpp)
 target_link_libraries(viscogas_app PUBLIC viscogas_cases viscogas_linear viscogas_hydro viscogas_md viscogas_io
                       nlohmann_json::nlohmann_json fmt::fmt)
 add_dependencies(viscogas_app viscogas_version)

@@ -15,6 +15,7 @@ add_executable(viscogas_tests
   app/test_run_md.cpp
   hydro/test_hydro_validation.cpp
   hydro/test_hydro_invariants.cpp
+  hydro/test_hydro_imex.cpp
   md/test_md.cpp
   md/test_event_calendar.cpp)
 target_link_libraries(viscogas_tests PRIVATE viscogas_app viscogas_hydro viscogas_md Catch2::Catch2)

@@ -78,6 +78,7 @@ HydroProblem::HydroProblem(const cases::CaseDocument& c) {
   if (c.has("hydro.rtol")) {
     stepper.rtol = c.get_float("hydro.rtol");
     stepper.atol = c.get_float("hydro.atol");
+    stepper.order = static_cast<int>(c.get_int("hydro.order"));
   }
   const auto unit_name = c.get_string("hydro.end.unit");
   settings.end_unit = unit_name == "collisions" ? hydro::EndUnit::kCollisions
@@ -183,6 +184,7 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
                      {"rhs_evaluations", r.rhs_evaluations},
                      {"multistep_restarts", r.restarts},
                      {"error_test_failures", r.failed_steps}};
+  for (const auto& [name, value] : r.stepper_counters) j["integrator"][name] = value;
   j["wall_time_s"] = r.wall_seconds;
   const auto& f = s.back();
   j["final"] = {{"tau", f.tau},

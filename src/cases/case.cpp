@@ -140,6 +140,7 @@ class Validator {
         overrides_(std::move(override_origins)) {}
 
   std::vector<Diagnostic> diagnostics;
+  std::vector<std::string> notes;  // file keys set aside because an override made them moot
   toml::table resolved;
 
   void run() {
@@ -194,6 +195,13 @@ class Validator {
     return "";
   }
 
+  bool condition_overridden(const KeySpec& spec) const {
+    for (const auto* when : {&spec.when, &spec.or_when})
+      for (const auto& c : *when)
+        if (overrides_.count(c.key)) return true;
+    return false;
+  }
+
   void resolve_key(const KeySpec& spec) {
     const auto v = view_at(doc_, spec.path);
     const toml::node* n = v.node();
@@ -203,7 +211,14 @@ class Validator {
       failed = other.empty() ? "" : failed + ", or when " + other;
     }
     if (!failed.empty()) {
-      if (n) error(spec.path, n, "this key applies only when " + failed);
+      if (n && !overrides_.count(spec.path) && condition_overridden(spec)) {
+        // The file set it for the value the override replaced (e.g. hydro.cfl for an
+        // explicit integrator, and --set hydro.integrator=arkode_imex): set aside, said.
+        notes.push_back(fmt::format("{}: {} set aside: it applies only when {}",
+                                    where(spec.path, n), spec.path, failed));
+      } else if (n) {
+        error(spec.path, n, "this key applies only when " + failed);
+      }
       return;
     }
     if (!n) {
@@ -456,7 +471,7 @@ CaseDocument parse_case(const std::string& text, const std::string& origin, cons
   diags.insert(diags.end(), v.diagnostics.begin(), v.diagnostics.end());
   if (!diags.empty()) throw CaseError(diags);
 
-  CaseDocument resolved(name, origin, std::move(v.resolved));
+  CaseDocument resolved(name, origin, std::move(v.resolved), std::move(v.notes));
   for (const auto& cc : case_schema().cross_checks) {
     bool applies = true;
     for (const auto& c : cc.when) {
@@ -525,8 +540,12 @@ std::vector<CaseListing> list_cases() {
 
 // --- CaseDocument ------------------------------------------------------------------------------
 
-CaseDocument::CaseDocument(std::string name, fs::path source, toml::table resolved)
-    : name_(std::move(name)), source_(std::move(source)), resolved_(std::move(resolved)) {}
+CaseDocument::CaseDocument(std::string name, fs::path source, toml::table resolved,
+                           std::vector<std::string> notes)
+    : name_(std::move(name)),
+      source_(std::move(source)),
+      resolved_(std::move(resolved)),
+      notes_(std::move(notes)) {}
 
 namespace {
 

@@ -20,6 +20,7 @@ void add_hydro_schema(Schema& s) {
   }
   all_effects += "]";
   const Condition fixed_step{"hydro.integrator", {"ssp_rk3", "ssp_rk54", "tvd_ms4"}};
+  const Condition adaptive{"hydro.integrator", {"arkode_erk", "arkode_imex"}};
   const Condition modes{"hydro.initial.kind", {"shear_mode", "longitudinal_mode", "density_mode"}};
   auto& k = s.keys;
   k.push_back({.path = "hydro.nx",
@@ -112,14 +113,22 @@ void add_hydro_schema(Schema& s) {
                .min = 1e-14,
                .max = 1.0,
                .max_exclusive = true,
-               .when = {hydro, {"hydro.integrator", {"arkode_erk"}}}});
+               .when = {hydro, adaptive}});
   k.push_back({.path = "hydro.atol",
                .type = ValueType::kFloat,
                .description = "ARKODE absolute tolerance",
                .default_toml = "1e-9",
                .min = 0.0,
                .min_exclusive = true,
-               .when = {hydro, {"hydro.integrator", {"arkode_erk"}}}});
+               .when = {hydro, adaptive}});
+  k.push_back({.path = "hydro.order",
+               .type = ValueType::kInteger,
+               .description = "method order: ARKODE's default table of this order (arkode_imex: "
+                              "3-5; time_steppers.hpp)",
+               .default_toml = "4",
+               .min = 2,
+               .max = 5,
+               .when = {hydro, adaptive}});
   k.push_back(
       {.path = "hydro.end.unit",
        .type = ValueType::kString,
@@ -201,6 +210,15 @@ void add_hydro_schema(Schema& s) {
          const auto snaps = c.get_float_array("output.snapshots");
          if (!std::is_sorted(snaps.begin(), snaps.end()))
            d.push_back({c.source().string(), "output.snapshots", "collision counts must increase"});
+       }});
+  s.cross_checks.push_back(
+      {.when = {hydro, {"hydro.integrator", {"arkode_imex"}}},
+       .check = [](const CaseDocument& c, std::vector<Diagnostic>& d) {
+         // SUNDIALS 6.4 has default IMEX pairs of order 3, 4 and 5 only (arkode_arkstep.h);
+         // asked for 2 it silently takes 3.
+         if (c.get_int("hydro.order") < 3)
+           d.push_back({c.source().string(), "hydro.order",
+                        "arkode_imex has ARKODE's IMEX pairs of order 3, 4 and 5 only"});
        }});
   s.cross_checks.push_back(
       {.when = {hydro}, .check = [](const CaseDocument& c, std::vector<Diagnostic>& d) {

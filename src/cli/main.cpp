@@ -22,6 +22,10 @@ int report(const CaseError& e) {
   return 2;
 }
 
+void print_notes(const viscogas::cases::CaseDocument& c) {
+  for (const auto& n : c.notes()) fmt::print(stderr, "note: {}\n", n);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -43,13 +47,14 @@ int main(int argc, char** argv) {
   bool bench_quick = false;
   bench->add_option("WHAT", bench_what, "what to benchmark")
       ->required()
-      ->check(CLI::IsMember({"hydro", "md"}));
+      ->check(CLI::IsMember({"hydro", "md", "work-precision"}));
   bench->add_flag("--quick", bench_quick, "short measurements, skip full runs");
-  int bench_repeat = 1;
+  int bench_repeat = 0;  // 0: not given
   bench
       ->add_option("--repeat", bench_repeat,
                    "md: measure each configuration this many times, in turns, and print the "
-                   "best, median and worst rate")
+                   "best, median and worst rate; work-precision: runs per setting, the least "
+                   "wall time printed (default 3)")
       ->check(CLI::Range(1, 1000));
   std::string bench_checkpoint;
   bench->add_option("--checkpoint", bench_checkpoint,
@@ -93,17 +98,24 @@ int main(int argc, char** argv) {
       fmt::print("viscogas {}\n", viscogas::app::version());
     } else if (app.got_subcommand("bench")) {
       if (bench_what == "hydro" &&
-          (bench_repeat != 1 || !bench_checkpoint.empty() || !bench_sizes.empty())) {
+          (bench_repeat != 0 || !bench_checkpoint.empty() || !bench_sizes.empty())) {
         fmt::print(stderr,
                    "viscogas: --repeat, --checkpoint and --sizes are options of bench md\n");
+        return 2;
+      }
+      if (bench_what == "work-precision" && (!bench_checkpoint.empty() || !bench_sizes.empty())) {
+        fmt::print(stderr, "viscogas: --checkpoint and --sizes are options of bench md\n");
         return 2;
       }
       if (!bench_checkpoint.empty() && !bench_sizes.empty()) {
         fmt::print(stderr, "viscogas: --sizes is for the homogeneous gas, not --checkpoint\n");
         return 2;
       }
+      if (bench_what == "work-precision")
+        return viscogas::app::bench_work_precision(bench_quick, bench_repeat ? bench_repeat : 3);
       return bench_what == "md"
-                 ? viscogas::app::bench_md(bench_quick, bench_checkpoint, bench_repeat, bench_sizes)
+                 ? viscogas::app::bench_md(bench_quick, bench_checkpoint,
+                                           bench_repeat ? bench_repeat : 1, bench_sizes)
                  : viscogas::app::bench_hydro(bench_quick);
     } else if (app.got_subcommand("keys")) {
       fmt::print("{}", viscogas::cases::schema_markdown(viscogas::cases::case_schema()));
@@ -111,7 +123,9 @@ int main(int argc, char** argv) {
       for (const auto& c : viscogas::cases::list_cases())
         fmt::print("{:<24} {}\n", c.name, c.description);
     } else if (app.got_subcommand("show")) {
-      fmt::print("{}", viscogas::cases::load_case(case_name, overrides).to_toml());
+      const auto c = viscogas::cases::load_case(case_name, overrides);
+      print_notes(c);
+      fmt::print("{}", c.to_toml());
     } else if (app.got_subcommand("check")) {
       if (all == !case_name.empty()) {
         fmt::print(stderr, "error: check takes either CASE or --all\n");
@@ -126,7 +140,7 @@ int main(int argc, char** argv) {
       int bad = 0;
       for (const auto& n : names) {
         try {
-          viscogas::cases::load_case(n, overrides);
+          print_notes(viscogas::cases::load_case(n, overrides));
           fmt::print("{}: ok\n", n);
         } catch (const CaseError& e) {
           report(e);
@@ -136,6 +150,7 @@ int main(int argc, char** argv) {
       return bad ? 2 : 0;
     } else if (app.got_subcommand("run")) {
       const auto c = viscogas::cases::load_case(case_name, overrides);
+      print_notes(c);
       viscogas::app::install_interrupt_handlers();
       viscogas::app::RunOptions opts{out_dir, force, quiet, command_line, resume};
       const auto out = viscogas::app::run_case(c, opts);

@@ -94,6 +94,7 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
   r.steps = stepper.steps();
   r.restarts = stepper.restarts();
   r.failed_steps = stepper.failed_steps();
+  r.stepper_counters = stepper.counters();
   r.rhs_evaluations = rhs.evaluations();
   r.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
   r.final_state = std::move(y);

@@ -166,16 +166,22 @@ class ArkodeErk final : public TimeStepper {
       mem_ = ERKStepCreate(f, tau, y_, ctx_);
       if (!mem_) throw std::runtime_error("ERKStepCreate failed");
       ERKStepSetUserData(mem_, this);
+      ERKStepSetOrder(mem_, opts_.order);
       ERKStepSStolerances(mem_, opts_.rtol, opts_.atol);
       ERKStepSetMaxNumSteps(mem_, 100000);
+      ERKStepSetInitStep(mem_, forward_euler_step(rhs, tau, y));
       tau_ = tau;
-    } else if (tau != tau_) {
+    } else if (std::abs(tau - tau_) > 1e-13 * std::max(1.0, std::abs(tau))) {
+      // The caller moved the state (not the continuation of our last step): restart.
       ERKStepReInit(mem_, f, tau, y_);
+      ERKStepSetInitStep(mem_, forward_euler_step(rhs, tau, y));
       tau_ = tau;
     }
-    ERKStepSetStopTime(mem_, tau + max_dt);
+    // A run that ends at a collision count has no end time (max_dt infinite).
+    if (std::isfinite(max_dt)) ERKStepSetStopTime(mem_, tau + max_dt);
     sunrealtype reached = tau;
-    const int flag = ERKStepEvolve(mem_, tau + max_dt, y_, &reached, ARK_ONE_STEP);
+    const int flag = ERKStepEvolve(mem_, tau + (std::isfinite(max_dt) ? max_dt : 1e300), y_,
+                                   &reached, ARK_ONE_STEP);
     if (flag < 0)
       throw std::runtime_error(std::string("ARKODE ERKStep: ") + ERKStepGetReturnFlagName(flag));
     std::copy(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + n_, y.begin());
@@ -205,8 +211,16 @@ class ArkodeErk final : public TimeStepper {
 
 }  // namespace
 
+double forward_euler_step(RightHandSide& rhs, double tau, const std::vector<double>& y) {
+  std::vector<double> f(y.size());
+  double dt_fe = 0.0;
+  rhs.evaluate(tau, y.data(), f.data(), Which::kAll, &dt_fe);
+  return dt_fe;
+}
+
 const std::vector<std::string>& time_stepper_names() {
-  static const std::vector<std::string> names = {"ssp_rk3", "ssp_rk54", "tvd_ms4", "arkode_erk"};
+  static const std::vector<std::string> names = {"ssp_rk3", "ssp_rk54", "tvd_ms4", "arkode_erk",
+                                                 "arkode_imex"};
   return names;
 }
 
@@ -222,6 +236,7 @@ std::unique_ptr<TimeStepper> make_time_stepper(const StepperOptions& o, std::siz
   if (o.method == "ssp_rk54") return std::make_unique<SspRk54>(o, n);
   if (o.method == "tvd_ms4") return std::make_unique<TvdMs4>(o, n);
   if (o.method == "arkode_erk") return std::make_unique<ArkodeErk>(o, n);
+  if (o.method == "arkode_imex") return make_arkode_imex(o, n);
   throw std::invalid_argument("unknown time stepper: " + o.method);
 }
 

@@ -1,10 +1,12 @@
 // End to end: the paper's hydro run (prl2004-hd, 50x50 cells to 70 000 collisions per
 // particle) stays numerically sound, and clusters form and dissolve (issue 3). About 90 s.
+// And the same case with the IMEX stepper, briefly.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <viscogas/app/run.hpp>
 
 namespace fs = std::filesystem;
@@ -37,5 +39,35 @@ TEST_CASE("prl2004-hd: no NaN, n and T positive, clusters form and dissolve, E l
   // The energy leaves the modified Haff law once the HCS ends.
   CHECK(m["hcs_energy_deviates_10pc"].is_number());
   CHECK(m["hcs_energy_deviates_10pc"].get<double>() < m["density_variance_peak"].get<double>());
+  fs::remove_all(out);
+}
+
+TEST_CASE("prl2004-hd with arkode_imex: runs end to end and reports its Newton and KLU work",
+          "[stability]") {
+  // The paper's case with the IMEX stepper, to 200 collisions per particle (clusters are
+  // forming). The file's hydro.cfl is set aside (a note), as the override makes it moot.
+  const fs::path out = fs::temp_directory_path() / "viscogas-test-prl2004-hd-imex";
+  fs::remove_all(out);
+  const auto c =
+      cases::load_case("prl2004-hd", {"hydro.integrator=\"arkode_imex\"", "hydro.end.value=200.0",
+                                      "hydro.rtol=1e-3", "hydro.atol=1e-5"});
+  REQUIRE(c.notes().size() == 1);
+  CHECK(c.notes()[0].find("hydro.cfl set aside") != std::string::npos);
+  CHECK_FALSE(c.has("hydro.cfl"));
+  app::run_case(c, {out, false, true, "test"});
+  std::ifstream in(out / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  INFO(j["integrator"].dump(2));
+  CHECK(j["status"] == "completed");
+  CHECK(j["final"]["collisions"].get<double>() >= 200.0);
+  CHECK(j["extremes_over_run"]["nu_min"].get<double>() > 0.0);
+  CHECK(j["extremes_over_run"]["theta_min"].get<double>() > 0.0);
+  CHECK(std::abs(j["conservation"]["mass_relative_drift"].get<double>()) < 1e-12);
+  const auto& i = j["integrator"];
+  CHECK(i["method"] == "arkode_imex");
+  CHECK(i["newton_iterations"].get<long>() >= i["steps"].get<long>());
+  CHECK(i["jacobian_evaluations"].get<long>() > 0);
+  CHECK(i["jacobian_colours"].get<long>() > 0);
+  CHECK(i["lu_nonzeros"].get<long>() >= i["jacobian_nonzeros"].get<long>());
   fs::remove_all(out);
 }

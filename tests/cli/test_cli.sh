@@ -29,6 +29,11 @@ expect 2 "gas.sigm: unknown key (did you mean \"gas.sigma\"?)" -- "$bin" check "
 expect 2 "TOML syntax error" -- "$bin" check "$data/bad-syntax.toml"
 expect 2 "did you mean \"linear-shear\"?" -- "$bin" run linear-shaer
 expect 2 "linear.rtol: expected a number" -- "$bin" run linear-shear --set linear.rtol=2 --out "$tmp/r"
+# A file key that an override made inapplicable is set aside with a note; set on the command
+# line itself it is an error.
+expect 0 "hydro.cfl set aside: it applies only when hydro.integrator is one of" -- "$bin" check prl2004-hd --set hydro.integrator=arkode_imex
+also "prl2004-hd: ok"
+expect 2 "--set hydro.cfl=0.5: hydro.cfl: this key applies only when" -- "$bin" check prl2004-hd --set hydro.integrator=arkode_imex --set hydro.cfl=0.5
 expect 2 "" -- "$bin" run
 expect 2 "" -- "$bin" frobnicate
 [ -e "$tmp/r" ] && { echo "FAIL: a rejected case created its output directory"; fail=1; }
@@ -46,6 +51,10 @@ also "engine CPU seconds: "
 also "(the 2 measurements above, without setup and probes)"
 expect 2 "no checkpoint to resume from" -- "$bin" bench md --checkpoint "$tmp/r"
 expect 2 "options of bench md" -- "$bin" bench hydro --repeat 2
+expect 0 "arkode_imex rtol 1e-08" -- "$bin" bench work-precision --quick
+also "ssp_rk3    cfl 0.8"
+if grep -q "failed" "$tmp/out"; then echo "FAIL: a work-precision run failed"; cat "$tmp/out"; fail=1; fi
+expect 2 "options of bench md" -- "$bin" bench work-precision --quick --sizes 500
 expect 0 "    2000   viscoelastic" -- "$bin" bench md --quick --sizes 500,2000
 expect 2 "not --checkpoint" -- "$bin" bench md --quick --sizes 500 --checkpoint "$tmp/m"
 expect 2 "" -- "$bin" bench md --sizes 50

@@ -15,6 +15,15 @@ const std::vector<std::string> kAllEffects = {
     "advection",       "pressure",          "viscosity", "viscous_heating",
     "heat_conduction", "density_heat_flux", "cooling"};
 
+// Thermal noise of N/cells = per_cell disks per cell (initial.hpp), seeded.
+inline hydro::InitialCondition noise(double per_cell, std::uint64_t seed) {
+  hydro::InitialCondition ic;
+  ic.kind = "thermal_noise";
+  ic.particles_per_cell = per_cell;
+  ic.seed = seed;
+  return ic;
+}
+
 struct Setup {
   physics::Gas gas;
   std::unique_ptr<physics::CollisionModel> model;

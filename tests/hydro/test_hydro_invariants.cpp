@@ -10,16 +10,6 @@
 
 using namespace test_hydro;
 
-namespace {
-hydro::InitialCondition noise(double per_cell, std::uint64_t seed) {
-  hydro::InitialCondition ic;
-  ic.kind = "thermal_noise";
-  ic.particles_per_cell = per_cell;
-  ic.seed = seed;
-  return ic;
-}
-}  // namespace
-
 TEST_CASE(
     "every registered effect is documented, conserves mass and momentum, and is at rest in the HCS",
     "[unit]") {

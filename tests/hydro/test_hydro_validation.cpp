@@ -27,7 +27,7 @@ TEST_CASE("hydro HCS: a uniform gas hotter than T0 follows its own modified Haff
   Setup s(4, 4, 100.0, {"cooling"});
   hydro::InitialCondition ic;
   ic.theta0 = 1.5;
-  for (const std::string method : {"ssp_rk54", "arkode_erk"}) {
+  for (const std::string method : {"ssp_rk54", "arkode_erk", "arkode_imex"}) {
     INFO("method " << method);
     // cfl 0.1: |lambda| dt ~ 0.1 per step, so a fourth-order step leaves ~1e-9 relative.
     const auto r = s.run(s.initial(ic), method, 4000.0, 0.1, {}, 1e-10);

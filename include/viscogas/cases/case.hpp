@@ -35,10 +35,14 @@ class CaseError : public std::runtime_error {
 // The resolved, validated case. Accessors take full dotted paths of schema keys.
 class CaseDocument {
  public:
-  CaseDocument(std::string name, std::filesystem::path source, toml::table resolved);
+  CaseDocument(std::string name, std::filesystem::path source, toml::table resolved,
+               std::vector<std::string> notes = {});
   const std::string& name() const { return name_; }
   const std::filesystem::path& source() const { return source_; }
   const toml::table& table() const { return resolved_; }
+  // Keys of the file set aside because an override made them inapplicable (e.g. hydro.cfl
+  // once --set hydro.integrator=arkode_imex), one line each: the CLI prints them.
+  const std::vector<std::string>& notes() const { return notes_; }
   // The resolved case as TOML text (what `viscogas show` prints and outputs embed).
   std::string to_toml() const;
 
@@ -56,6 +60,7 @@ class CaseDocument {
   std::string name_;
   std::filesystem::path source_;
   toml::table resolved_;
+  std::vector<std::string> notes_;
 };
 
 // Directory of named cases: $VISCOGAS_CASES if set, else the source tree's cases/.

@@ -31,6 +31,7 @@ struct RunResult {
   std::vector<Snapshot> snapshots;
   std::string status = "completed";  // or "interrupted", "failed: ..."
   long steps = 0, rhs_evaluations = 0, restarts = 0, failed_steps = 0;
+  std::vector<std::pair<std::string, long>> stepper_counters;  // TimeStepper::counters()
   double wall_seconds = 0;
   std::vector<double> final_state;
 };

@@ -13,7 +13,17 @@
 //               reproduces Shu's third-order 4-step scheme 16/27, 11/27 exactly); tests
 //               check order 4. Constant step: started, and restarted whenever the stable
 //               step changes by more than the case allows, with ssp_rk54 steps.
-//   arkode_erk  SUNDIALS ARKODE ERKStep, adaptive with rtol/atol (default 4th-order table).
+//   arkode_erk  SUNDIALS ARKODE ERKStep, adaptive with rtol/atol; `order` picks ARKODE's
+//               default table of that order (4: Zonneveld 5(3)4).
+//   arkode_imex SUNDIALS ARKODE ARKStep, additive Runge-Kutta (IMEX), adaptive with
+//               rtol/atol: the effects with Part::kImplicit (the diffusive terms) implicit,
+//               the rest, the frame terms and the clock explicit; Newton iterations with the
+//               sparse Jacobian of implicit_jacobian.hpp factored by KLU (SuiteSparse).
+//               `order` picks ARKODE's default ARK pair of that order, 3, 4 or 5 (4:
+//               Kennedy & Carpenter ARK4(3)6L[2]SA, Appl. Numer. Math. 44, 139 (2003)).
+//               Positivity: nu and Theta are ARKODE inequality constraints (a step that
+//               would make one non-positive is retried smaller), and a Newton iterate with
+//               a non-positive one is a recoverable failure of F_I (retried smaller too).
 //
 // Fixed-step methods take dt = cfl x C_ssp x dt_FE, with dt_FE the forward-Euler stable
 // step of the enabled effects (RightHandSide::evaluate with dt_fe), so that the same cfl
@@ -21,6 +31,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 #include <viscogas/hydro/rhs.hpp>
 
@@ -29,7 +40,8 @@ namespace viscogas::hydro {
 struct StepperOptions {
   std::string method = "ssp_rk3";
   double cfl = 0.8;
-  double rtol = 1e-6, atol = 1e-9;  // arkode_erk
+  double rtol = 1e-6, atol = 1e-9;  // arkode_erk, arkode_imex
+  int order = 4;                    // arkode_erk (2-5), arkode_imex (3-5): method order
 };
 
 class TimeStepper {
@@ -40,7 +52,9 @@ class TimeStepper {
   virtual std::string name() const = 0;
   long steps() const { return steps_; }
   long restarts() const { return restarts_; }    // tvd_ms4 history restarts
-  long failed_steps() const { return failed_; }  // arkode_erk error-test failures
+  long failed_steps() const { return failed_; }  // arkode_* error-test failures
+  // Method-specific counters for the run summary (arkode_imex: Newton iterations, ...).
+  virtual std::vector<std::pair<std::string, long>> counters() const { return {}; }
 
  protected:
   long steps_ = 0, restarts_ = 0, failed_ = 0;
@@ -49,6 +63,13 @@ class TimeStepper {
 std::unique_ptr<TimeStepper> make_time_stepper(const StepperOptions& o, std::size_t state_size);
 // The SSP coefficient of a fixed-step method (0 for adaptive ones).
 double ssp_coefficient(const std::string& method);
+// The forward-Euler stable step dt_FE at (tau, y): the first step of the ARKODE methods
+// (ARKODE's own estimate starts from the distance to the output time, which is unbounded
+// when a run ends at a collision count). The fixed-step methods get the same dt_FE from
+// their first evaluation of each step.
+double forward_euler_step(RightHandSide& rhs, double tau, const std::vector<double>& y);
+// The IMEX stepper (src/hydro/arkode_imex.cpp); make_time_stepper calls it.
+std::unique_ptr<TimeStepper> make_arkode_imex(const StepperOptions& o, std::size_t state_size);
 const std::vector<std::string>& time_stepper_names();
 
 }  // namespace viscogas::hydro

@@ -1,0 +1,145 @@
+// `viscogas bench work-precision`: error against wall time for every hydro time stepper
+// and setting (physics.md section 9, in the manner of DiffEqDevTools' WorkPrecisionSet).
+//
+// Problem: the prl2004-hd physics (all seven effects, Enskog EOS, Koren limiter) from a
+// density mode of amplitude 0.99 (nu from 0.01 to 1.99: the dilute half is where
+// diffusion is fastest), to tau = 50, on 32^2 and 64^2 cells. Smooth and deterministic,
+// so that errors against a reference mean something (the clustering run is chaotic).
+// Reference: arkode_erk at rtol 1e-11 on the same grid: what is measured is the time
+// integration error only. Error: max over nu, p, Theta of the RMS difference over cells
+// relative to the RMS of the reference field; "final" at tau = 50, "trajectory" the largest
+// over the 10 times tau = 5, 10, ..., 50 where every method lands exactly. Time: the
+// least wall time over --repeat runs (default 3; --quick: 1 run, 32^2 only).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <viscogas/app/bench.hpp>
+#include <viscogas/app/run.hpp>
+#include <viscogas/hydro/initial.hpp>
+
+namespace viscogas::app {
+namespace {
+
+constexpr double kEnd = 50.0;
+constexpr int kLandings = 10;
+
+struct Trajectory {
+  std::vector<std::vector<double>> states;  // at tau = kEnd k / kLandings, k = 1..kLandings
+  long steps = 0, evaluations = 0;
+  double seconds = 0.0;
+  std::string failure;
+};
+
+Trajectory integrate(const cases::CaseDocument& c, const hydro::StepperOptions& o) {
+  HydroProblem p(c);
+  std::vector<double> y;
+  hydro::set_initial_state(p.rhs->grid(), p.initial, y);
+  Trajectory t;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    auto stepper = hydro::make_time_stepper(o, y.size());
+    double tau = 0.0;
+    for (int k = 1; k <= kLandings; ++k) {
+      const double target = kEnd * k / kLandings;
+      while (tau < target * (1.0 - 1e-14)) {
+        tau += stepper->step(*p.rhs, tau, y, target - tau);
+        if (++t.steps > 10000000) throw std::runtime_error("step limit");
+      }
+      tau = target;
+      t.states.push_back(y);
+    }
+  } catch (const std::exception& e) {
+    t.failure = e.what();
+  }
+  t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  t.evaluations = p.rhs->evaluations();
+  return t;
+}
+
+// max over the fields nu, p (both components together), Theta of RMS(y - ref) / RMS(ref).
+double field_error(const std::vector<double>& y, const std::vector<double>& ref, std::size_t n) {
+  double worst = 0.0;
+  const std::size_t ranges[3][2] = {{0, n}, {n, 3 * n}, {3 * n, 4 * n}};
+  for (const auto& r : ranges) {
+    double diff = 0.0, size = 0.0;
+    for (std::size_t i = r[0]; i < r[1]; ++i) {
+      diff += (y[i] - ref[i]) * (y[i] - ref[i]);
+      size += ref[i] * ref[i];
+    }
+    worst = std::max(worst, std::sqrt(diff / std::max(size, 1e-300)));
+  }
+  return worst;
+}
+
+}  // namespace
+
+int bench_work_precision(bool quick, int repeat) {
+  if (quick) repeat = 1;
+  fmt::print(
+      "viscogas {} bench work-precision: prl2004-hd physics from a density mode (amplitude 0.99) "
+      "to tau = {}; reference arkode_erk rtol 1e-11; least wall time of {} run(s)\n",
+      version(), kEnd, repeat);
+  struct Setting {
+    std::string method;
+    double cfl = 0.8, rtol = 0.0;
+  };
+  std::vector<Setting> settings = {{"ssp_rk3"}, {"ssp_rk54"}, {"tvd_ms4"}};
+  for (double rtol : {1e-4, 1e-6, 1e-8}) settings.push_back({"arkode_erk", 0.0, rtol});
+  for (double rtol : {1e-3, 1e-4, 1e-6, 1e-8}) settings.push_back({"arkode_imex", 0.0, rtol});
+  fmt::print("{:>6} {:>12} {:>10} {:>8} {:>9} {:>12} {:>12} {:>10}\n", "grid", "method", "setting",
+             "steps", "F evals", "final err", "traj err", "wall s");
+  for (int n : quick ? std::vector<int>{32} : std::vector<int>{32, 64}) {
+    const auto c = cases::load_case(
+        "prl2004-hd", {fmt::format("hydro.nx={}", n), fmt::format("hydro.ny={}", n),
+                       "hydro.initial.kind=\"density_mode\"", "hydro.initial.amplitude=0.99",
+                       "hydro.initial.mode_index=1"});
+    hydro::StepperOptions ro;
+    ro.method = "arkode_erk";
+    ro.rtol = 1e-11;
+    ro.atol = 1e-14;
+    const Trajectory ref = integrate(c, ro);
+    if (!ref.failure.empty()) {
+      fmt::print("{:>6} reference failed: {}\n", fmt::format("{}^2", n), ref.failure);
+      continue;
+    }
+    const std::size_t cells = static_cast<std::size_t>(n) * n;
+    for (const auto& s : settings) {
+      hydro::StepperOptions o;
+      o.method = s.method;
+      o.cfl = s.cfl;
+      if (s.rtol > 0) {
+        o.rtol = s.rtol;
+        o.atol = s.rtol * 1e-3;
+      }
+      Trajectory best;
+      for (int r = 0; r < repeat; ++r) {
+        Trajectory t = integrate(c, o);
+        if (r == 0 || t.seconds < best.seconds) best = std::move(t);
+      }
+      const std::string setting =
+          s.rtol > 0 ? fmt::format("rtol {:.0e}", s.rtol) : fmt::format("cfl {}", s.cfl);
+      if (!best.failure.empty()) {
+        fmt::print("{:>6} {:>12} {:>10} failed: {}\n", fmt::format("{}^2", n), s.method, setting,
+                   best.failure);
+        continue;
+      }
+      double traj = 0.0;
+      for (int k = 0; k < kLandings; ++k)
+        traj = std::max(traj, field_error(best.states[k], ref.states[k], cells));
+      const double final_err = field_error(best.states.back(), ref.states.back(), cells);
+      fmt::print("{:>6} {:>12} {:>10} {:>8} {:>9} {:>12.2e} {:>12.2e} {:>10.3f}\n",
+                 fmt::format("{}^2", n), s.method, setting, best.steps, best.evaluations, final_err,
+                 traj, best.seconds);
+      std::fflush(stdout);  // a row as soon as it is measured
+    }
+  }
+  fmt::print(
+      "(F evals: every evaluation of the right-hand side or of one part of it, including the "
+      "Jacobian's finite differences; errors are of the time integration only)\n");
+  return 0;
+}
+
+}  // namespace viscogas::app

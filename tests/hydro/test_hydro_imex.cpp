@@ -1,0 +1,150 @@
+// The IMEX path (arkode_imex): the sparse Jacobian of the implicit part, conservation,
+// accuracy against the linear theory (time_steppers.hpp, implicit_jacobian.hpp).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <viscogas/hydro/implicit_jacobian.hpp>
+#include <viscogas/linear/modes.hpp>
+
+#include "hydro_setup.hpp"
+
+using namespace test_hydro;
+
+TEST_CASE("the implicit part's coloured sparse Jacobian equals the dense one, column by column",
+          "[unit]") {
+  // Grids 6 x 5 and 3 x 2: on the second the stencil wraps onto itself (periodic aliasing).
+  for (const auto& [nx, ny] : {std::pair{6, 5}, std::pair{3, 2}}) {
+    INFO("grid " << nx << " x " << ny);
+    Setup s(nx, ny, 60.0, kAllEffects);
+    auto y = s.initial(noise(10.0, 3));
+    const std::size_t n = y.size();
+    hydro::ImplicitJacobian jac(*s.rhs);
+    std::vector<double> f0(n), f1(n), values(jac.nonzeros());
+    s.rhs->evaluate(3.0, y.data(), f0.data(), hydro::Which::kImplicit);
+    jac.evaluate(*s.rhs, 3.0, y.data(), f0.data(), values.data());
+    // The dense Jacobian by one forward difference per column, same increments.
+    std::vector<double> dense(n * n, 0.0);
+    for (std::size_t col = 0; col < n; ++col) {
+      auto yp = y;
+      const double h = 1e-7 * std::max(std::abs(y[col]), 1e-2);
+      yp[col] += h;
+      s.rhs->evaluate(3.0, yp.data(), f1.data(), hydro::Which::kImplicit);
+      for (std::size_t row = 0; row < n; ++row)
+        dense[row * n + col] = (f1[row] - f0[row]) / (yp[col] - y[col]);
+    }
+    std::vector<double> sparse(n * n, 0.0);
+    std::vector<char> stored(n * n, 0);
+    for (std::size_t col = 0; col < n; ++col)
+      for (auto p = jac.start()[col]; p < jac.start()[col + 1]; ++p) {
+        sparse[jac.index()[p] * n + col] = values[p];
+        stored[jac.index()[p] * n + col] = 1;
+      }
+    double scale = 0.0;
+    for (double v : dense) scale = std::max(scale, std::abs(v));
+    double worst_missing = 0.0, worst_stored = 0.0;
+    for (std::size_t i = 0; i < n * n; ++i) {
+      if (!stored[i])
+        worst_missing = std::max(worst_missing, std::abs(dense[i]));
+      else
+        worst_stored = std::max(worst_stored, std::abs(dense[i] - sparse[i]));
+    }
+    for (std::size_t row = 0; row < n; ++row) CHECK(stored[row * n + row]);  // every diagonal
+    INFO("max |J|: " << scale << ", largest entry outside the pattern: " << worst_missing
+                     << ", largest difference inside: " << worst_stored << ", colours "
+                     << jac.colours());
+    CHECK(worst_missing == 0.0);  // the pattern holds every structural nonzero
+    // Two forward differences with different increments: O(1e-7) relative to max |J|.
+    CHECK(worst_stored < 1e-5 * scale);
+    CHECK(jac.colours() < static_cast<int>(n));
+  }
+  // A larger grid: J v against a directional difference (a missed entry would be O(1)).
+  Setup s(16, 12, 300.0, kAllEffects);
+  auto y = s.initial(noise(10.0, 4));
+  hydro::ImplicitJacobian jac(*s.rhs);
+  std::vector<double> f0(y.size()), values(jac.nonzeros());
+  s.rhs->evaluate(1.0, y.data(), f0.data(), hydro::Which::kImplicit);
+  jac.evaluate(*s.rhs, 1.0, y.data(), f0.data(), values.data());
+  const double rel = jac.check_product(*s.rhs, 1.0, y.data(), values.data());
+  INFO("relative |J v - directional difference| " << rel << ", colours " << jac.colours());
+  CHECK(rel < 1e-5);
+}
+
+TEST_CASE("arkode_imex conserves mass and momentum to round-off over a noisy run", "[stability]") {
+  // The step's update is y_n + h sum_i (b_i^E F_E(z_i) + b_i^I F_I(z_i)), and every effect is
+  // in flux form, so the totals change by round-off only, however well Newton converged.
+  Setup s(16, 16, 350.0, kAllEffects);
+  const auto r = s.run(s.initial(noise(40.0, 5)), "arkode_imex", 300.0, 0.8, {}, 1e-6);
+  REQUIRE(r.status == "completed");
+  const auto& first = r.series.front();
+  const double bound = 1.1e-15 * static_cast<double>(r.steps) * first.mass;  // 5 ulps per step
+  double worst_mass = 0, worst_mom = 0;
+  for (const auto& d : r.series) {
+    worst_mass = std::max(worst_mass, std::abs(d.mass - first.mass));
+    worst_mom = std::max({worst_mom, std::abs(d.momentum_x), std::abs(d.momentum_y)});
+  }
+  long newton = 0;
+  for (const auto& [name, value] : r.stepper_counters)
+    if (name == "newton_iterations") newton = value;
+  INFO("steps " << r.steps << ", Newton iterations " << newton << ", mass drift " << worst_mass
+                << ", momentum " << worst_mom << ", bound " << bound);
+  CHECK(worst_mass <= bound);
+  CHECK(worst_mom <= bound);
+  CHECK(newton > r.steps);  // the implicit part was really solved for
+}
+
+TEST_CASE("arkode_imex: the shear mode follows the closed form of the linear theory (Eq. 14)",
+          "[validation]") {
+  // As the explicit test in test_hydro_validation.cpp (k = 0.05, 64 cells): the deviation is
+  // the spatial error of the grid (2.9e-3 with ssp_rk3) plus the IMEX time error at rtol.
+  const double k = 0.05, lx = 2.0 * std::numbers::pi / k, amp = 1e-4;
+  linear::LinearCoefficients c;
+  c.delta = 0.0577 / 1.1534;  // paper case delta (gamma/C1, T0 = m = 1)
+  hydro::TransportParams tp;
+  tp.eos = hydro::Eos::kIdeal;
+  tp.local_g2 = false;
+  double worst[2] = {0.0, 0.0};
+  long steps[2] = {0, 0};
+  int m = 0;
+  for (const std::string method : {"ssp_rk3", "arkode_imex"}) {
+    Setup s(64, 4, lx, kAllEffects, "viscoelastic", tp);
+    hydro::InitialCondition ic;
+    ic.kind = "shear_mode";
+    ic.amplitude = amp;
+    const auto r = s.run(s.initial(ic), method, 1500.0, 0.8, {1}, 1e-7);
+    REQUIRE(r.status == "completed");
+    for (const auto& d : r.series) {
+      const double ref = linear::shear_closed_form(c, k, d.tau, amp);
+      worst[m] = std::max(worst[m], std::abs(d.modes[0].w_perp - ref) / ref);
+    }
+    steps[m++] = r.steps;
+  }
+  INFO("max relative deviation ssp_rk3 " << worst[0] << " (" << steps[0] << " steps), arkode_imex "
+                                         << worst[1] << " (" << steps[1] << " steps)");
+  CHECK(worst[1] < 1.1 * worst[0]);
+  CHECK(std::abs(worst[1] - worst[0]) < 1e-4);  // both see the same spatial error
+  CHECK(steps[1] < steps[0] / 5);               // diffusion no longer limits the step
+}
+
+TEST_CASE("the ARKODE steppers run to a collision count, which has no end time", "[validation]") {
+  // A run ending at a collision count passes max_dt = infinity: the first step must not be
+  // ARKODE's estimate from the distance to the output time (NaN then; a bug before the IMEX
+  // work, when arkode_erk could only end at a time).
+  Setup s(8, 8, 100.0, kAllEffects);
+  for (const std::string method : {"arkode_erk", "arkode_imex"}) {
+    INFO("method " << method);
+    hydro::StepperOptions o;
+    o.method = method;
+    o.rtol = 1e-5;
+    o.atol = 1e-8;
+    auto y = s.initial(noise(40.0, 6));
+    auto st = hydro::make_time_stepper(o, y.size());
+    hydro::RunSettings rs;
+    rs.end_unit = hydro::EndUnit::kCollisions;
+    rs.end_value = 20.0;
+    const auto r = hydro::run(*s.rhs, *st, std::move(y), rs);
+    CHECK(r.status == "completed");
+    CHECK(r.series.back().collisions >= 20.0);
+    CHECK(r.series.back().collisions < 21.0);
+  }
+}
