@@ -54,6 +54,9 @@ expect 2 "options of bench md" -- "$bin" bench hydro --repeat 2
 expect 0 "arkode_imex rtol 1e-08" -- "$bin" bench work-precision --quick
 also "ssp_rk3    cfl 0.8"
 if grep -q "failed" "$tmp/out"; then echo "FAIL: a work-precision run failed"; cat "$tmp/out"; fail=1; fi
+cp "$tmp/out" "$tmp/wp.txt"
+expect 0 "wrote $tmp/wp.png (10 runs, grids 32^2)" -- /usr/bin/python3 "$(dirname "$0")/../../tools/plot_work_precision.py" "$tmp/wp.txt" "$tmp/wp.png"
+[ -s "$tmp/wp.png" ] || { echo "FAIL: plot_work_precision.py wrote no PNG"; fail=1; }
 expect 2 "options of bench md" -- "$bin" bench work-precision --quick --sizes 500
 expect 0 "    2000   viscoelastic" -- "$bin" bench md --quick --sizes 500,2000
 expect 2 "not --checkpoint" -- "$bin" bench md --quick --sizes 500 --checkpoint "$tmp/m"
