@@ -9,7 +9,7 @@
 // integration error only. Error: max over nu, p, Theta of the RMS difference over cells
 // relative to the RMS of the reference field; "final" at tau = 50, "trajectory" the largest
 // over the 10 times tau = 5, 10, ..., 50 where every method lands exactly. Time: the
-// least wall time over --repeat runs (default 3; --quick: 1 run, 32^2 only).
+// least wall time over --repeat runs (default 3; with --quick 1 run, and 32^2 only).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -77,7 +77,7 @@ double field_error(const std::vector<double>& y, const std::vector<double>& ref,
 }  // namespace
 
 int bench_work_precision(bool quick, int repeat) {
-  if (quick) repeat = 1;
+  if (repeat <= 0) repeat = quick ? 1 : 3;
   fmt::print(
       "viscogas {} bench work-precision: prl2004-hd physics from a density mode (amplitude 0.99) "
       "to tau = {}; reference arkode_erk rtol 1e-11; least wall time of {} run(s)\n",

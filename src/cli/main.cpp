@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
       ->add_option("--repeat", bench_repeat,
                    "md: measure each configuration this many times, in turns, and print the "
                    "best, median and worst rate; work-precision: runs per setting, the least "
-                   "wall time printed (default 3)")
+                   "wall time printed (default 3, with --quick 1)")
       ->check(CLI::Range(1, 1000));
   std::string bench_checkpoint;
   bench->add_option("--checkpoint", bench_checkpoint,
@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
         return 2;
       }
       if (bench_what == "work-precision")
-        return viscogas::app::bench_work_precision(bench_quick, bench_repeat ? bench_repeat : 3);
+        return viscogas::app::bench_work_precision(bench_quick, bench_repeat);
       return bench_what == "md"
                  ? viscogas::app::bench_md(bench_quick, bench_checkpoint,
                                            bench_repeat ? bench_repeat : 1, bench_sizes)

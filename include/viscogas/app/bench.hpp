@@ -6,8 +6,9 @@
 namespace viscogas::app {
 int bench_hydro(bool quick);
 // Error against wall time of every hydro time stepper and setting on a smooth nonlinear
-// problem (src/app/bench_work_precision.cpp says which); least time over `repeat` runs.
-int bench_work_precision(bool quick, int repeat = 3);
+// problem (src/app/bench_work_precision.cpp says which); least time over `repeat` runs
+// (0: 3, or 1 with quick).
+int bench_work_precision(bool quick, int repeat = 0);
 // The numbers of disks bench_md measures when given no sizes.
 inline const std::vector<std::size_t> kBenchMdSizes{10000, 100000};
 // Homogeneous gas at N = each of `sizes` (none given: kBenchMdSizes); with a checkpoint
