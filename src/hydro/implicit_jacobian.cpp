@@ -70,7 +70,7 @@ ImplicitJacobian::ImplicitJacobian(RightHandSide& rhs, std::uint64_t seed) {
     }
   }
 
-  // Column patterns (translates of the probed one), then the CSR transpose.
+  // Column patterns (translates of the probed one).
   std::vector<std::vector<std::int64_t>> rows_of_column(size);
   for (int a = 0; a < kVariables; ++a)
     for (int j = 0; j < g.ny; ++j)
@@ -89,7 +89,8 @@ ImplicitJacobian::ImplicitJacobian(RightHandSide& rhs, std::uint64_t seed) {
       }
   rows_of_column[L.clock()] = {static_cast<std::int64_t>(L.clock())};
 
-  // CSC: each column's rows, ascending, one column after the other.
+  // CSC: each column's rows, ascending, one column after the other; and each row's columns,
+  // for the colouring.
   std::vector<std::vector<std::int64_t>> columns_of_row(size);
   start_.assign(size + 1, 0);
   for (std::size_t col = 0; col < size; ++col) {

@@ -12,7 +12,8 @@
 // nonzero; two probe cells are taken and their patterns joined. Every diagonal entry is
 // stored, including the rows F_I does not touch (nu, the clock), as the Newton matrix
 // I - gamma J needs them. No effect has to declare its stencil, so a new implicit effect
-// needs nothing here.
+// needs nothing here, as long as its stencil does not depend on the state (no upwinding or
+// limiter in an implicit effect: check_product() would show a missed entry).
 //
 // Values. Forward differences with columns grouped by a greedy colouring of the column
 // intersection graph (no two columns of a colour share a row; Curtis, Powell & Reid,
