@@ -23,6 +23,10 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Catch2 2 REQUIRED)
+# CHOLMOD (SuiteSparse, with METIS): the nested-dissection ordering of the IMEX stepper's KLU
+# factorisations. SuiteSparse 5 on Debian 12 ships no CMake package, so found by name.
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 
 # Version string: project version plus the git commit, refreshed at every build
 # (cmake/git_version.cmake) into build/generated/viscogas_version.h.
@@ -57,7 +61,8 @@ viscogas_library(hydro src/hydro/grid.cpp src/hydro/frame.cpp src/hydro/transpor
                  src/hydro/effects/heat_conduction.cpp src/hydro/effects/density_heat_flux.cpp
                  src/hydro/effects/cooling.cpp)
 target_link_libraries(viscogas_hydro PUBLIC viscogas_physics SUNDIALS::arkode SUNDIALS::nvecserial
-                      SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu)
+                      SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu ${CHOLMOD_LIBRARY})
+target_include_directories(viscogas_hydro SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 
 viscogas_library(md src/md/engine.cpp src/md/event_calendar.cpp)
 target_link_libraries(viscogas_md PUBLIC viscogas_physics)

@@ -1,6 +1,7 @@
 // arkode_imex: ARKODE ARKStep with the hydro right-hand side split by each effect's Part
 // (time_steppers.hpp has the method; implicit_jacobian.hpp the Newton matrix).
 #include <arkode/arkode_arkstep.h>
+#include <cholmod.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_klu.h>
@@ -27,6 +28,33 @@ bool admissible(const StateLayout& L, const double* y) {
   for (std::size_t k = 0; k < L.n; ++k)
     if (!(y[L.nu() + k] > 0.0) || !(y[L.theta() + k] > 0.0)) return false;
   return true;
+}
+
+// KLU's fill-reducing ordering of each block of its block triangular form: METIS nested
+// dissection through CHOLMOD (KLU's user ordering, common.ordering = 3), instead of KLU's
+// default AMD. Measured on this grid's matrices (docs/hydro.md): LU factors 1.8x smaller at
+// 50^2 and 64^2, 2.4x at 128^2, and IMEX runs 1.6x, 1.8x and 4.4x faster. The block's
+// pattern is structurally symmetric (viscosity and heat conduction are symmetric stencils),
+// so it is ordered as a symmetric graph.
+SuiteSparse_long nested_dissection(SuiteSparse_long n, SuiteSparse_long* col_start,
+                                   SuiteSparse_long* row_index, SuiteSparse_long* perm,
+                                   klu_l_common*) {
+  cholmod_common cc;
+  cholmod_l_start(&cc);
+  cholmod_sparse a{};
+  a.nrow = a.ncol = static_cast<std::size_t>(n);
+  a.nzmax = static_cast<std::size_t>(col_start[n]);
+  a.p = col_start;
+  a.i = row_index;
+  a.stype = 1;  // symmetric: its upper triangle is read
+  a.itype = CHOLMOD_LONG;
+  a.xtype = CHOLMOD_PATTERN;
+  a.dtype = CHOLMOD_DOUBLE;
+  a.sorted = 0;
+  a.packed = 1;
+  const int ok = cholmod_l_metis(&a, nullptr, 0, 1, perm, &cc);
+  cholmod_l_finish(&cc);
+  return ok ? 1 : 0;  // KLU: 0 is a failure
 }
 
 class ArkodeImex final : public TimeStepper {
@@ -126,7 +154,7 @@ class ArkodeImex final : public TimeStepper {
     // Newton's first iterate from the maximum-order interpolant of the last step, not the
     // trivial predictor: on the work-precision problem (64^2, rtol 1e-6) 529 instead of 931
     // Newton iterations (5.9 s instead of 9.0 s), on prl2004-hd to 2 000 collisions 21 660
-    // instead of 25 201 (130 s instead of 158 s; docs/hydro.md).
+    // instead of 25 201 (130 s instead of 158 s; both with AMD ordering; docs/hydro.md).
     check(ARKStepSetPredictorMethod(mem_, 1), "ARKStepSetPredictorMethod");
     check(ARKStepSetInitStep(mem_, forward_euler_step(rhs, tau, y)), "ARKStepSetInitStep");
     const StateLayout& L = rhs.layout();
@@ -141,6 +169,9 @@ class ArkodeImex final : public TimeStepper {
                                 static_cast<sunindextype>(jacobian_->nonzeros()), CSC_MAT, ctx_);
       solver_ = SUNLinSol_KLU(y_, matrix_, ctx_);
       if (!matrix_ || !solver_) throw std::runtime_error("SUNDIALS sparse matrix or KLU failed");
+      sun_klu_common* klu = SUNLinSol_KLUGetCommon(solver_);
+      klu->ordering = 3;  // the user ordering
+      klu->user_order = nested_dissection;
       check(ARKStepSetLinearSolver(mem_, solver_, matrix_), "ARKStepSetLinearSolver");
       check(ARKStepSetJacFn(mem_, jac), "ARKStepSetJacFn");
     }

@@ -18,7 +18,8 @@
 //   arkode_imex SUNDIALS ARKODE ARKStep, additive Runge-Kutta (IMEX), adaptive with
 //               rtol/atol: the effects with Part::kImplicit (the diffusive terms) implicit,
 //               the rest, the frame terms and the clock explicit; Newton iterations with the
-//               sparse Jacobian of implicit_jacobian.hpp factored by KLU (SuiteSparse).
+//               sparse Jacobian of implicit_jacobian.hpp factored by KLU (SuiteSparse),
+//               ordered by METIS nested dissection (CHOLMOD).
 //               `order` picks ARKODE's default ARK pair of that order, 3, 4 or 5 (4:
 //               Kennedy & Carpenter ARK4(3)6L[2]SA, Appl. Numer. Math. 44, 139 (2003)).
 //               Positivity: nu and Theta are ARKODE inequality constraints (a step that
