@@ -79,8 +79,7 @@ class ArkodeImex final : public TimeStepper {
     std::copy(y.begin(), y.end(), N_VGetArrayPointer(y_));
     if (!mem_) {
       create(rhs, tau, y);
-    } else if (std::abs(tau - tau_) > 1e-13 * std::max(1.0, std::abs(tau))) {
-      // The caller moved the state (not the continuation of our last step): restart.
+    } else if (arkode_restart_needed(tau, tau_)) {
       check(ARKStepReInit(mem_, fe, jacobian_ ? fi : nullptr, tau, y_), "ARKStepReInit");
       check(ARKStepSetInitStep(mem_, forward_euler_step(rhs, tau, y)), "ARKStepSetInitStep");
     }
@@ -88,8 +87,8 @@ class ArkodeImex final : public TimeStepper {
     if (std::isfinite(max_dt)) ARKStepSetStopTime(mem_, tau + max_dt);
     sunrealtype reached = tau;
     inadmissible_explicit_ = false;
-    const int flag = ARKStepEvolve(mem_, tau + (std::isfinite(max_dt) ? max_dt : 1e300), y_,
-                                   &reached, ARK_ONE_STEP);
+    const int flag =
+        ARKStepEvolve(mem_, arkode_output_time(tau, max_dt), y_, &reached, ARK_ONE_STEP);
     if (flag < 0) {
       if (inadmissible_explicit_)
         throw std::runtime_error(

@@ -171,17 +171,15 @@ class ArkodeErk final : public TimeStepper {
       ERKStepSetMaxNumSteps(mem_, 100000);
       ERKStepSetInitStep(mem_, forward_euler_step(rhs, tau, y));
       tau_ = tau;
-    } else if (std::abs(tau - tau_) > 1e-13 * std::max(1.0, std::abs(tau))) {
-      // The caller moved the state (not the continuation of our last step): restart.
+    } else if (arkode_restart_needed(tau, tau_)) {
       ERKStepReInit(mem_, f, tau, y_);
       ERKStepSetInitStep(mem_, forward_euler_step(rhs, tau, y));
       tau_ = tau;
     }
-    // A run that ends at a collision count has no end time (max_dt infinite).
     if (std::isfinite(max_dt)) ERKStepSetStopTime(mem_, tau + max_dt);
     sunrealtype reached = tau;
-    const int flag = ERKStepEvolve(mem_, tau + (std::isfinite(max_dt) ? max_dt : 1e300), y_,
-                                   &reached, ARK_ONE_STEP);
+    const int flag =
+        ERKStepEvolve(mem_, arkode_output_time(tau, max_dt), y_, &reached, ARK_ONE_STEP);
     if (flag < 0)
       throw std::runtime_error(std::string("ARKODE ERKStep: ") + ERKStepGetReturnFlagName(flag));
     std::copy(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + n_, y.begin());
@@ -216,6 +214,14 @@ double forward_euler_step(RightHandSide& rhs, double tau, const std::vector<doub
   double dt_fe = 0.0;
   rhs.evaluate(tau, y.data(), f.data(), Which::kAll, &dt_fe);
   return dt_fe;
+}
+
+bool arkode_restart_needed(double tau, double last_reached) {
+  return std::abs(tau - last_reached) > 1e-13 * std::max(1.0, std::abs(tau));
+}
+
+double arkode_output_time(double tau, double max_dt) {
+  return tau + (std::isfinite(max_dt) ? max_dt : 1e300);
 }
 
 const std::vector<std::string>& time_stepper_names() {

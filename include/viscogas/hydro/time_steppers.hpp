@@ -69,6 +69,12 @@ double ssp_coefficient(const std::string& method);
 // when a run ends at a collision count). The fixed-step methods get the same dt_FE from
 // their first evaluation of each step.
 double forward_euler_step(RightHandSide& rhs, double tau, const std::vector<double>& y);
+// For the two ARKODE steppers, which take one internal step per call to step():
+// whether tau is not where their last step ended (the caller moved the state: restart), and
+// the output time of a step of at most max_dt (infinite when a run ends at a collision
+// count: then no stop time is set, and the output time is only far away).
+bool arkode_restart_needed(double tau, double last_reached);
+double arkode_output_time(double tau, double max_dt);
 // The IMEX stepper (src/hydro/arkode_imex.cpp); make_time_stepper calls it.
 std::unique_ptr<TimeStepper> make_arkode_imex(const StepperOptions& o, std::size_t state_size);
 const std::vector<std::string>& time_stepper_names();
