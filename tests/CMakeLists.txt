@@ -12,6 +12,7 @@ add_executable(viscogas_tests
   cases/test_case.cpp
   app/test_run_linear.cpp
   app/test_run_hydro.cpp
+  app/test_run_hydro_resume.cpp
   app/test_run_md.cpp
   hydro/test_hydro_validation.cpp
   hydro/test_hydro_invariants.cpp

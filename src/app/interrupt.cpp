@@ -2,14 +2,24 @@
 
 #include <atomic>
 #include <csignal>
-#include <cstdlib>
+#include <ctime>
 #include <viscogas/app/interrupt.hpp>
 
 namespace viscogas::app {
 namespace {
-std::atomic<int> g_signals{0};
+// CLOCK_MONOTONIC time of the first signal in ns (0: none yet). clock_gettime is
+// async-signal-safe (POSIX), and a lock-free atomic may be used in a handler.
+std::atomic<long long> g_first_signal_ns{0};
+static_assert(std::atomic<long long>::is_always_lock_free);
+constexpr long long kSameRequestNs = 500'000'000;
+
 extern "C" void on_signal(int) {
-  if (g_signals.fetch_add(1) >= 1) _exit(130);
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  const long long now = ts.tv_sec * 1'000'000'000LL + ts.tv_nsec + 1;  // never 0
+  long long first = 0;
+  if (g_first_signal_ns.compare_exchange_strong(first, now)) return;  // the first request
+  if (now - first > kSameRequestNs) _exit(130);                       // a second one
 }
 }  // namespace
 
@@ -19,7 +29,7 @@ void install_interrupt_handlers() {
 }
 
 bool stop_requested() {
-  return g_signals.load() > 0;
+  return g_first_signal_ns.load() != 0;
 }
 
 }  // namespace viscogas::app

@@ -26,9 +26,10 @@ void write_provenance(io::Hdf5File& h5, const cases::CaseDocument& c, const RunO
 
 std::filesystem::path run_case(const cases::CaseDocument& c, const RunOptions& opts) {
   const auto module = c.get_string("module");
-  if (!opts.resume_dir.empty() && module != "md")
+  if (!opts.resume_dir.empty() && module == "linear")
     throw cases::CaseError({{c.source().string(), "module",
-                             "--resume is for md runs (hydro and linear runs restart)"}});
+                             "--resume is for md and hydro runs (a linear run takes seconds: run "
+                             "it again)"}});
   const std::filesystem::path out =
       !opts.resume_dir.empty()
           ? opts.resume_dir

@@ -1,16 +1,20 @@
-// Case -> hydro objects, run, and the outputs summary.json, results.h5, fields.xdmf
-// (layout in docs/outputs.md).
+// Case -> hydro objects, run, checkpoints and --resume, and the outputs summary.json,
+// results.h5, fields.xdmf (layout in docs/outputs.md).
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <fstream>
+#include <optional>
 #include <viscogas/app/interrupt.hpp>
 #include <viscogas/app/progress.hpp>
 #include <viscogas/app/run.hpp>
 #include <viscogas/cases/case_physics.hpp>
 #include <viscogas/hydro/initial.hpp>
 #include <viscogas/hydro/simulation.hpp>
+#include <viscogas/io/binary.hpp>
 #include <viscogas/io/output_dir.hpp>
 
 namespace viscogas::app {
@@ -32,7 +36,99 @@ double first_collisions(const std::vector<hydro::Diagnostics>& s, Pred pred) {
   return NAN;
 }
 
+using io::get, io::get_vec, io::get_string, io::put, io::put_vec, io::put_string;
+
+constexpr char kMagic[8] = {'V', 'G', 'H', 'D', 'C', 'K', 'P', '1'};
+
+void put_diagnostics(std::ostream& o, const hydro::Diagnostics& d) {
+  for (double v :
+       {d.tau, d.collisions, d.time, d.t_h_ratio, d.energy_hcs, d.mass, d.momentum_x, d.momentum_y,
+        d.nu_min, d.nu_max, d.theta_min, d.theta_max, d.density_variance, d.mean_theta})
+    put(o, v);
+  put(o, d.finite);
+  put_vec(o, d.modes);
+}
+
+void get_diagnostics(std::istream& i, hydro::Diagnostics& d) {
+  for (double* v : {&d.tau, &d.collisions, &d.time, &d.t_h_ratio, &d.energy_hcs, &d.mass,
+                    &d.momentum_x, &d.momentum_y, &d.nu_min, &d.nu_max, &d.theta_min, &d.theta_max,
+                    &d.density_variance, &d.mean_theta})
+    get(i, *v);
+  get(i, d.finite);
+  get_vec(i, d.modes);
+}
+
 }  // namespace
+
+void write_hydro_checkpoint(const io::OutputDir& od, const std::string& case_text,
+                            const hydro::RunCheckpoint& k) {
+  {
+    std::ofstream o(od.partial("checkpoint.bin"), std::ios::binary);
+    o.write(kMagic, 8);
+    put_string(o, case_text);
+    put(o, k.tau), put(o, k.step), put(o, k.rhs_evaluations), put(o, k.wall_seconds);
+    put_vec(o, k.y);
+    put(o, k.stepper.steps), put(o, k.stepper.restarts), put(o, k.stepper.failed);
+    put<std::uint64_t>(o, k.stepper.counters.size());
+    for (const auto& [name, value] : k.stepper.counters) put_string(o, name), put(o, value);
+    put_vec(o, k.stepper.history);
+    put<std::uint64_t>(o, k.series.size());
+    for (const auto& d : k.series) put_diagnostics(o, d);
+    put<std::uint64_t>(o, k.snapshots.size());
+    for (const auto& sn : k.snapshots) {
+      put(o, sn.tau), put(o, sn.collisions);
+      put_vec(o, sn.fields.nu), put_vec(o, sn.fields.theta), put_vec(o, sn.fields.wx),
+          put_vec(o, sn.fields.wy);
+    }
+    if (!o) throw io::OutputError("cannot write " + od.partial("checkpoint.bin").string());
+  }
+  od.commit("checkpoint.bin");
+}
+
+hydro::RunCheckpoint read_hydro_checkpoint(const std::filesystem::path& dir,
+                                           const std::string& case_text) {
+  const auto file = dir / "checkpoint.bin";
+  std::ifstream i(file, std::ios::binary);
+  if (!i) throw cases::CaseError({{file.string(), "", "no checkpoint to resume from"}});
+  char magic[8];
+  i.read(magic, 8);
+  if (!i || std::memcmp(magic, kMagic, 8) != 0)
+    throw cases::CaseError({{file.string(), "", "not a viscogas hydro checkpoint"}});
+  if (get_string(i) != case_text)
+    throw cases::CaseError(
+        {{file.string(), "",
+          "the checkpoint was made with a different resolved case; resume with the same case and "
+          "--set options (its case.toml is in the same directory)"}});
+  hydro::RunCheckpoint k;
+  get(i, k.tau), get(i, k.step), get(i, k.rhs_evaluations), get(i, k.wall_seconds);
+  get_vec(i, k.y);
+  get(i, k.stepper.steps), get(i, k.stepper.restarts), get(i, k.stepper.failed);
+  std::uint64_t n = 0;
+  get(i, n);
+  for (std::uint64_t q = 0; q < n && i; ++q) {
+    std::string name = get_string(i);
+    long value = 0;
+    get(i, value);
+    k.stepper.counters.emplace_back(std::move(name), value);
+  }
+  get_vec(i, k.stepper.history);
+  n = 0;
+  get(i, n);
+  if (n > (1ull << 34)) throw cases::CaseError({{file.string(), "", "corrupt checkpoint"}});
+  k.series.resize(n);
+  for (auto& d : k.series) get_diagnostics(i, d);
+  n = 0;
+  get(i, n);
+  if (n > (1ull << 20)) throw cases::CaseError({{file.string(), "", "corrupt checkpoint"}});
+  k.snapshots.resize(n);
+  for (auto& sn : k.snapshots) {
+    get(i, sn.tau), get(i, sn.collisions);
+    get_vec(i, sn.fields.nu), get_vec(i, sn.fields.theta), get_vec(i, sn.fields.wx),
+        get_vec(i, sn.fields.wy);
+  }
+  if (!i) throw cases::CaseError({{file.string(), "", "truncated checkpoint"}});
+  return k;
+}
 
 HydroProblem::HydroProblem(const cases::CaseDocument& c) {
   gas = cases::make_gas(c);
@@ -94,13 +190,35 @@ HydroProblem::HydroProblem(const cases::CaseDocument& c) {
 
 void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::OutputDir& od) {
   HydroProblem p(c);
+  const std::string case_text = c.to_toml();
+  std::optional<hydro::RunCheckpoint> from;
+  if (!opts.resume_dir.empty()) from = read_hydro_checkpoint(od.path(), case_text);
   std::vector<double> y;
   hydro::set_initial_state(p.rhs->grid(), p.initial, y);
+  if (from && from->y.size() != y.size())
+    throw cases::CaseError({{od.final_path("checkpoint.bin").string(), "",
+                             "the checkpoint's state does not fit the case's grid"}});
   auto stepper = hydro::make_time_stepper(p.stepper, y.size());
   hydro::RunHooks hooks;
   hooks.should_stop = stop_requested;
+  // Checkpoints every hydro.checkpoint_minutes of wall time and when interrupted. Any step
+  // will do: the steppers keep what their next step depends on (time_steppers.hpp).
+  using clock = std::chrono::steady_clock;
+  const double every = 60.0 * c.get_float("hydro.checkpoint_minutes");
+  auto last_checkpoint = clock::now();
+  if (every > 0)
+    hooks.checkpoint_due = [&] {
+      if (std::chrono::duration<double>(clock::now() - last_checkpoint).count() < every)
+        return false;
+      last_checkpoint = clock::now();
+      return true;
+    };
+  hooks.checkpoint = [&](const hydro::RunCheckpoint& k) {
+    write_hydro_checkpoint(od, case_text, k);
+  };
   Progress progress(opts.quiet);
   const auto t0 = std::chrono::steady_clock::now();
+  const long steps0 = from ? from->step : 0;
   if (!opts.quiet) {
     // Asked after every step, so the diagnostics are computed only for the reports that are
     // printed (a line a second on a terminal, a line a minute in a log).
@@ -108,16 +226,24 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
     hooks.progress = [&](const hydro::Diagnostics& d, double fraction) {
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      progress.report(
-          fmt::format("hydro {}: C = {:.6g} collisions/particle, tau = {:.6g}, "
-                      "E/E_HCS = {:.4f}, {:.0f} steps/s",
-                      c.name(), d.collisions, d.tau, d.energy_hcs, stepper->steps() / wall),
-          fraction);
+      progress.report(fmt::format("hydro {}: C = {:.6g} collisions/particle, tau = {:.6g}, "
+                                  "E/E_HCS = {:.4f}, {:.0f} steps/s",
+                                  c.name(), d.collisions, d.tau, d.energy_hcs,
+                                  static_cast<double>(stepper->steps() - steps0) / wall),
+                      fraction);
     };
   }
-  const hydro::RunResult r = hydro::run(*p.rhs, *stepper, y, p.settings, hooks);
+  if (from && !opts.quiet)
+    fmt::print(stderr, "hydro {}: resuming at C = {:.6g}, tau = {:.6g} after {} steps{}\n",
+               c.name(), from->y[p.rhs->layout().clock()], from->tau, from->step,
+               stepper->resumes_exactly() ? ""
+                                          : " (the ARKODE integrator starts afresh: from here "
+                                            "the run differs from an uninterrupted one by about "
+                                            "the integration error, amplified by the flow)");
+  const hydro::RunResult r =
+      hydro::run(*p.rhs, *stepper, y, p.settings, hooks, from ? &*from : nullptr);
   progress.finish();
-  write_hydro_outputs(c, opts, od, p, r);
+  write_hydro_outputs(c, opts, od, p, r, from ? &*from : nullptr, stepper->resumes_exactly());
   if (!opts.quiet) {
     const auto& f = r.series.back();
     fmt::print(
@@ -133,8 +259,8 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
 }
 
 void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
-                         const io::OutputDir& od, const HydroProblem& p,
-                         const hydro::RunResult& r) {
+                         const io::OutputDir& od, const HydroProblem& p, const hydro::RunResult& r,
+                         const hydro::RunCheckpoint* resumed_from, bool resumed_exactly) {
   const auto& g = p.rhs->grid();
   const auto& s = r.series;
   const double e0 = s.front().energy_hcs;
@@ -185,7 +311,10 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
                      {"multistep_restarts", r.restarts},
                      {"error_test_failures", r.failed_steps}};
   for (const auto& [name, value] : r.stepper_counters) j["integrator"][name] = value;
-  j["wall_time_s"] = r.wall_seconds;
+  j["wall_time_s"] = r.wall_seconds;  // all parts of a resumed run
+  if (resumed_from)
+    j["resumed"] = {
+        {"at_tau", resumed_from->tau}, {"at_step", resumed_from->step}, {"exact", resumed_exactly}};
   const auto& f = s.back();
   j["final"] = {{"tau", f.tau},
                 {"collisions", f.collisions},

@@ -13,11 +13,14 @@
 #include <viscogas/app/progress.hpp>
 #include <viscogas/app/run.hpp>
 #include <viscogas/cases/case_physics.hpp>
+#include <viscogas/io/binary.hpp>
 #include <viscogas/io/output_dir.hpp>
 #include <viscogas/md/engine.hpp>
 
 namespace viscogas::app {
 namespace {
+
+using io::get, io::get_vec, io::get_string, io::put, io::put_vec, io::put_string;
 
 struct Row {
   double collisions, time, energy, hcs_collisions, hcs_time, pressure, kurtosis, px, py;
@@ -78,35 +81,12 @@ struct RunnerState {
 
 constexpr char kMagic[8] = {'V', 'G', 'M', 'D', 'C', 'K', 'P', '3'};
 
-template <typename T>
-void put(std::ostream& o, const T& v) {
-  o.write(reinterpret_cast<const char*>(&v), sizeof(T));
-}
-template <typename T>
-void put_vec(std::ostream& o, const std::vector<T>& v) {
-  put<std::uint64_t>(o, v.size());
-  o.write(reinterpret_cast<const char*>(v.data()),
-          static_cast<std::streamsize>(v.size() * sizeof(T)));
-}
-template <typename T>
-void get(std::istream& i, T& v) {
-  i.read(reinterpret_cast<char*>(&v), sizeof(T));
-}
-template <typename T>
-void get_vec(std::istream& i, std::vector<T>& v) {
-  std::uint64_t n = 0;
-  get(i, n);
-  if (n > (1ull << 34)) throw std::runtime_error("corrupt checkpoint");
-  v.resize(n);
-  i.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-}
-
 void write_checkpoint(const io::OutputDir& od, const std::string& case_text,
                       const md::EngineState& e, const RunnerState& r) {
   {
     std::ofstream o(od.partial("checkpoint.bin"), std::ios::binary);
     o.write(kMagic, 8);
-    put_vec(o, std::vector<char>(case_text.begin(), case_text.end()));
+    put_string(o, case_text);
     put_vec(o, e.disks);
     put_vec(o, e.counts);
     put(o, e.scale);
@@ -141,9 +121,7 @@ void read_checkpoint(const std::filesystem::path& file, const std::string& case_
   i.read(magic, 8);
   if (!i || std::memcmp(magic, kMagic, 8) != 0)
     throw cases::CaseError({{file.string(), "", "not a viscogas md checkpoint"}});
-  std::vector<char> text;
-  get_vec(i, text);
-  if (std::string(text.begin(), text.end()) != case_text)
+  if (get_string(i) != case_text)
     throw cases::CaseError(
         {{file.string(), "",
           "the checkpoint was made with a different resolved case; resume with the same case and "

@@ -142,6 +142,13 @@ void add_hydro_schema(Schema& s) {
                .min = 0.0,
                .min_exclusive = true,
                .when = {hydro}});
+  k.push_back({.path = "hydro.checkpoint_minutes",
+               .type = ValueType::kFloat,
+               .description = "wall-clock minutes between checkpoints (0: only when interrupted); "
+                              "viscogas run CASE --resume DIR continues",
+               .default_toml = "10.0",
+               .min = 0.0,
+               .when = {hydro}});
   k.push_back({.path = "hydro.max_steps",
                .type = ValueType::kInteger,
                .description = "step limit (the run fails beyond)",

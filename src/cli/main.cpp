@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet", quiet, "no progress or report on stderr");
   std::string resume;
   run->add_option("--resume", resume,
-                  "md: continue the run whose checkpoint is in DIR (same case and --set)");
+                  "md, hydro: continue the run whose checkpoint is in DIR (same case and --set)");
 
   try {
     app.parse(argc, argv);

@@ -105,7 +105,10 @@ class ArkodeImex final : public TimeStepper {
     return dt;
   }
 
-  std::vector<std::pair<std::string, long>> counters() const override {
+  bool resumes_exactly() const override { return false; }
+
+ protected:
+  std::vector<StepperCounter> own_counters() const override {
     if (!mem_) return {};
     long nfe = 0, nfi = 0, newton = 0, conv_fails = 0, jac = 0, setups = 0, constraint = 0;
     ARKStepGetNumRhsEvals(mem_, &nfe, &nfi);
@@ -122,10 +125,10 @@ class ArkodeImex final : public TimeStepper {
             {"newton_convergence_failures", conv_fails},
             {"constraint_failures", constraint},
             {"jacobian_evaluations", jac},
-            {"jacobian_colours", jacobian_ ? jacobian_->colours() : 0},
-            {"jacobian_nonzeros", jacobian_ ? static_cast<long>(jacobian_->nonzeros()) : 0},
+            {"jacobian_colours", jacobian_ ? jacobian_->colours() : 0, false},
+            {"jacobian_nonzeros", jacobian_ ? static_cast<long>(jacobian_->nonzeros()) : 0, false},
             {"linear_solver_setups", setups},
-            {"lu_nonzeros", lu_nonzeros()}};
+            {"lu_nonzeros", lu_nonzeros(), false}};
   }
 
  private:

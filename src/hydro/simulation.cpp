@@ -5,13 +5,33 @@
 namespace viscogas::hydro {
 
 RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, const RunSettings& s,
-              const RunHooks& hooks) {
+              const RunHooks& hooks, const RunCheckpoint* from) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   RunResult r;
   const auto& L = rhs.layout();
   double tau = 0.0;
-  std::size_t next_snapshot = 0;
+  long step = 0;
+  long evaluations_before = 0;  // of the run's part before the checkpoint resumed from
+  double wall_before = 0.0;
+  if (from) {
+    tau = from->tau;
+    step = from->step;
+    y = from->y;
+    r.series = from->series;
+    r.snapshots = from->snapshots;
+    stepper.resume(from->stepper);
+    evaluations_before = from->rhs_evaluations;
+    wall_before = from->wall_seconds;
+  }
+  auto wall = [&] {
+    return wall_before + std::chrono::duration<double>(clock::now() - start).count();
+  };
+  auto checkpoint = [&] {
+    hooks.checkpoint({tau, step, y, r.series, r.snapshots, stepper.checkpoint(),
+                      evaluations_before + rhs.evaluations(), wall()});
+  };
+  std::size_t next_snapshot = r.snapshots.size();  // snapshots are taken in order
   auto progress_of = [&](const Diagnostics& d) {
     switch (s.end_unit) {
       case EndUnit::kCollisions:
@@ -31,8 +51,10 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
     }
   };
   Diagnostics d = diagnose(rhs, tau, y, s.mode_indices);
-  r.series.push_back(d);
-  take_snapshots(y[L.clock()]);
+  if (!from) {
+    r.series.push_back(d);
+    take_snapshots(y[L.clock()]);
+  }
   // tau at which the run ends, if the end is given in tau or time (exact landing). The
   // reference clock t(tau) does not depend on the state, so a physical end time is
   // inverted once, by bisection (t is monotone in tau).
@@ -46,13 +68,14 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
     }
     tau_end = hi;
   }
-  long step = 0;
   try {
     while (progress_of(d) < 1.0 - 1e-14) {
       if (hooks.should_stop && hooks.should_stop()) {
         r.status = "interrupted";
+        if (hooks.checkpoint) checkpoint();
         break;
       }
+      if (hooks.checkpoint_due && hooks.checkpoint_due()) checkpoint();
       if (step >= s.max_steps) {
         r.status = "failed: step limit reached";
         break;
@@ -95,8 +118,8 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
   r.restarts = stepper.restarts();
   r.failed_steps = stepper.failed_steps();
   r.stepper_counters = stepper.counters();
-  r.rhs_evaluations = rhs.evaluations();
-  r.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
+  r.rhs_evaluations = evaluations_before + rhs.evaluations();
+  r.wall_seconds = wall();
   r.final_state = std::move(y);
   return r;
 }

@@ -18,6 +18,8 @@ using Vec = std::vector<double>;
 constexpr double kRk3C = 1.0;
 constexpr double kRk54C = 1.508;
 constexpr double kMsC = 0.1647592523847369;
+// tvd_ms4 (re)starts its constant step at this fraction of the stable step (see step()).
+constexpr double kMsRestartFraction = 0.8;
 
 // y_out = a*y + b*z + c*dt*f (element-wise), the building block of Shu-Osher forms.
 void combine(Vec& out, double a, const Vec& y, double b, const Vec& z, double cdt, const Vec& f) {
@@ -105,11 +107,14 @@ class TvdMs4 final : public TimeStepper {
     double dt_fe = 0.0;
     rhs.evaluate(tau, y.data(), f_.data(), Which::kAll, &dt_fe);
     const double stable = cfl_ * kMsC * dt_fe;
-    // Keep a constant step while it stays within [0.5, 1] of the stable step; else restart.
+    // Keep a constant step while it stays within [0.5, 1] of the stable step; else restart,
+    // at kMsRestartFraction of it, so that a stable step that shrinks as clusters form does
+    // not restart the history at every step (at 1.0: 10 097 restarts in 88 655 steps of
+    // prl2004-hd to 2 000 collisions, 131 415 evaluations; at 0.8: 88 in 94 647, 96 427).
     if (history_.empty() || dt_ > stable || dt_ < 0.5 * stable) {
       if (!history_.empty()) ++restarts_;
       history_.clear();
-      dt_ = stable;
+      dt_ = kMsRestartFraction * stable;
     }
     if (max_dt < dt_) {  // a shortened final step: one Runge-Kutta step, history dropped
       rk_.f = f_;
@@ -135,6 +140,30 @@ class TvdMs4 final : public TimeStepper {
     return dt_;
   }
 
+ protected:
+  // Layout: dt, the number of entries, then u^{n-j} and L(u^{n-j}) for each, newest first.
+  std::vector<double> history() const override {
+    std::vector<double> h = {dt_, static_cast<double>(history_.size())};
+    for (const auto& [u, l] : history_) {
+      h.insert(h.end(), u.begin(), u.end());
+      h.insert(h.end(), l.begin(), l.end());
+    }
+    return h;
+  }
+  void restore_history(const std::vector<double>& h) override {
+    const auto entries = h.size() >= 2 ? static_cast<std::size_t>(h[1]) : 0;
+    if (h.size() < 2 || h.size() != 2 + 2 * n_ * entries)
+      throw std::runtime_error("tvd_ms4: the checkpoint's history does not fit this grid");
+    dt_ = h[0];
+    history_.clear();
+    for (std::size_t e = 0; e < entries; ++e) {
+      const auto u = h.begin() + static_cast<std::ptrdiff_t>(2 + 2 * n_ * e);
+      history_.push_back(
+          {Vec(u, u + static_cast<std::ptrdiff_t>(n_)),
+           Vec(u + static_cast<std::ptrdiff_t>(n_), u + static_cast<std::ptrdiff_t>(2 * n_))});
+    }
+  }
+
  private:
   double cfl_;
   std::size_t n_;
@@ -158,6 +187,7 @@ class ArkodeErk final : public TimeStepper {
     if (ctx_) SUNContext_Free(&ctx_);
   }
   std::string name() const override { return "arkode_erk"; }
+  bool resumes_exactly() const override { return false; }
 
   double step(RightHandSide& rhs, double tau, Vec& y, double max_dt) override {
     rhs_ = &rhs;
@@ -208,6 +238,31 @@ class ArkodeErk final : public TimeStepper {
 };
 
 }  // namespace
+
+std::vector<std::pair<std::string, long>> TimeStepper::counters() const {
+  const auto own = own_counters();
+  if (own.empty()) return before_.counters;  // resumed and not stepped yet
+  std::vector<std::pair<std::string, long>> all;
+  for (const auto& c : own) {
+    long value = c.value;
+    if (c.summed)
+      for (const auto& [name, earlier] : before_.counters)
+        if (name == c.name) value += earlier;
+    all.emplace_back(c.name, value);
+  }
+  return all;
+}
+
+StepperCheckpoint TimeStepper::checkpoint() const {
+  return {steps(), restarts(), failed_steps(), counters(), history()};
+}
+
+void TimeStepper::resume(const StepperCheckpoint& c) {
+  restore_history(c.history);
+  before_ = c;
+  before_.history.clear();
+  steps_ = restarts_ = failed_ = 0;
+}
 
 double forward_euler_step(RightHandSide& rhs, double tau, const std::vector<double>& y) {
   std::vector<double> f(y.size());

@@ -40,10 +40,28 @@ expect 2 "" -- "$bin" frobnicate
 expect 0 "results in" -- "$bin" run linear-shear --set linear.samples=11 --set linear.tau_end=10.0 --out "$tmp/r"
 expect 2 "exists and is not empty; pass --force" -- "$bin" run linear-shear --out "$tmp/r"
 expect 0 "" -- "$bin" run linear-shear --quiet --force --set linear.samples=11 --set linear.tau_end=10.0 --out "$tmp/r"
-expect 2 "--resume is for md runs" -- "$bin" run linear-shear --resume "$tmp/r"
+expect 2 "--resume is for md and hydro runs" -- "$bin" run linear-shear --resume "$tmp/r"
 expect 2 "no checkpoint to resume from" -- "$bin" run md-elastic --resume "$tmp/r"
 expect 0 "collisions/s" -- "$bin" bench md --quick
 also "memory before: dependent loads"
+# hydro: SIGINT checkpoints a run (exit status 130, status "interrupted"), and --resume
+# continues it to the end. The signal goes once the run has started (case.toml written).
+h="--set hydro.nx=24 --set hydro.ny=24"
+"$bin" run prl2004-hd $h --out "$tmp/h" >"$tmp/h.log" 2>&1 &
+pid=$!
+for _ in $(seq 200); do [ -e "$tmp/h/case.toml" ] && break; sleep 0.1; done
+sleep 0.5
+kill -INT "$pid"
+wait "$pid"
+rc=$?
+[ "$rc" -eq 130 ] || { echo "FAIL: interrupted hydro run exited $rc, expected 130"; cat "$tmp/h.log"; fail=1; }
+[ -e "$tmp/h/checkpoint.bin" ] || { echo "FAIL: interrupted hydro run left no checkpoint.bin"; fail=1; }
+grep -q '"status": "interrupted"' "$tmp/h/summary.json" || { echo "FAIL: summary.json not marked interrupted"; fail=1; }
+expect 2 "different resolved case" -- "$bin" run prl2004-hd --set hydro.nx=24 --set hydro.ny=24 --set seed=2 --resume "$tmp/h"
+expect 0 "resuming at C =" -- "$bin" run prl2004-hd $h --resume "$tmp/h"
+also "completed after"
+grep -q '"status": "completed"' "$tmp/h/summary.json" || { echo "FAIL: resumed hydro run not completed"; fail=1; }
+grep -q '"exact": true' "$tmp/h/summary.json" || { echo "FAIL: summary.json lacks resumed.exact"; fail=1; }
 expect 0 "" -- "$bin" run md-quick --quiet --set gas.N=1000 --set md.end.value=20.0 --set md.checkpoint_interval=10.0 --out "$tmp/m"
 expect 0 "from the checkpoint in $tmp/m at C = 20 collisions per particle" -- "$bin" bench md --quick --checkpoint "$tmp/m"
 expect 0 "best, median, worst (2 runs)" -- "$bin" bench md --quick --repeat 2 --checkpoint "$tmp/m"

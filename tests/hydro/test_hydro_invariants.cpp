@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <random>
 #include <sstream>
 
 #include "hydro_setup.hpp"
@@ -150,6 +151,68 @@ TEST_CASE("density and temperature stay positive next to near-vacuum", "[stabili
     CHECK(nu_min > 0.0);
     CHECK(th_min > 0.0);
     CHECK(nu_min < 0.01);  // the test does reach near-vacuum
+  }
+}
+
+TEST_CASE("a forward-Euler step of dt_FE makes no new extremum through the diffusive stencils",
+          "[stability]") {
+  // The SSP step sizes rest on dt_FE (time_steppers.hpp): ssp_rk54 steps 1.2 dt_FE at cfl 0.8.
+  // Whatever the state, a forward-Euler step of the dt_FE the effect reports must keep each
+  // new value within the old values of its 5-point stencil: heat conduction for Theta;
+  // viscosity for w_x when w_y = 0 (then w_x's update is a pure 5-point diffusion). The
+  // hardest states put dilute cells beside hot dense ones (the face kappa^ then is large
+  // for the dilute cell's small nu), here a checkerboard of the two with random values.
+  // With the cells' own kappa^/nu in place of the face values, dt_FE was too long on such
+  // states, and prl2004-hd with ssp_rk54 blew up at ~750 collisions per particle.
+  const int nx = 16, ny = 12;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto log_uniform = [&](double lo, double hi) { return lo * std::pow(hi / lo, u(rng)); };
+  auto at = [&](int i, int j) {
+    return static_cast<std::size_t>((j + ny) % ny) * nx + static_cast<std::size_t>((i + nx) % nx);
+  };
+  for (const char* effect : {"heat_conduction", "viscosity"}) {
+    INFO(effect);
+    Setup s(nx, ny, 30.0, {effect});
+    const auto& L = s.rhs->layout();
+    std::vector<double> y(L.size(), 0.0), f(L.size());
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const bool dense = (i + j) % 2 == 0;
+        y[L.nu() + at(i, j)] = dense ? log_uniform(1.0, 4.0) : log_uniform(0.005, 0.05);
+        y[L.theta() + at(i, j)] = dense ? log_uniform(10.0, 100.0) : log_uniform(1e-3, 1e-2);
+      }
+    std::vector<double> wx(L.n);  // w_x on x-faces: face (i, j) between cells (i-1, j), (i, j)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        wx[at(i, j)] = u(rng) - 0.5;
+        y[L.px() + at(i, j)] =
+            wx[at(i, j)] * 0.5 * (y[L.nu() + at(i, j)] + y[L.nu() + at(i - 1, j)]);
+      }
+    double dt_fe = 0.0;
+    s.rhs->evaluate(0.0, y.data(), f.data(), hydro::Which::kAll, &dt_fe);
+    REQUIRE(dt_fe > 0.0);
+    int violations = 0;
+    double worst = 0.0;  // largest step out of the stencil's range, relative to the range
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const auto k = at(i, j);
+        const bool heat = std::string(effect) == "heat_conduction";
+        const std::size_t off = heat ? L.theta() : L.px();
+        auto value = [&](std::size_t q) { return heat ? y[L.theta() + q] : wx[q]; };
+        const double nu_face = heat ? 1.0 : 0.5 * (y[L.nu() + k] + y[L.nu() + at(i - 1, j)]);
+        const double next = value(k) + dt_fe * f[off + k] / nu_face;
+        double lo = value(k), hi = value(k);
+        for (auto q : {at(i + 1, j), at(i - 1, j), at(i, j + 1), at(i, j - 1)}) {
+          lo = std::min(lo, value(q));
+          hi = std::max(hi, value(q));
+        }
+        const double out = std::max(lo - next, next - hi) / (hi - lo);
+        if (out > 1e-12) ++violations;
+        worst = std::max(worst, out);
+      }
+    INFO("dt_FE " << dt_fe << ", worst excursion " << worst << " of the stencil's range");
+    CHECK(violations == 0);
   }
 }
 

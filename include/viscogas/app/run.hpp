@@ -17,7 +17,8 @@ struct RunOptions {
   bool force = false;
   bool quiet = false;
   std::string command_line;
-  std::filesystem::path resume_dir;  // md: continue the run whose checkpoint is in this directory
+  std::filesystem::path resume_dir;  // md, hydro: continue the run whose checkpoint is in this
+                                     // directory
 };
 
 // Version string of this build ("0.1.0 (git abc1234)").
@@ -58,7 +59,17 @@ struct HydroProblem {
   hydro::StepperOptions stepper;
   hydro::RunSettings settings;
 };
+// resumed_from: the checkpoint the run continued, if any (summary.json says so).
 void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
-                         const io::OutputDir& od, const HydroProblem& p, const hydro::RunResult& r);
+                         const io::OutputDir& od, const HydroProblem& p, const hydro::RunResult& r,
+                         const hydro::RunCheckpoint* resumed_from = nullptr,
+                         bool resumed_exactly = true);
+// DIR/checkpoint.bin of a hydro run (format private to run_hydro.cpp), written atomically;
+// reading it checks that it was made with the same resolved case (CaseError if not, or if it
+// is missing or damaged).
+void write_hydro_checkpoint(const io::OutputDir& od, const std::string& case_text,
+                            const hydro::RunCheckpoint& k);
+hydro::RunCheckpoint read_hydro_checkpoint(const std::filesystem::path& dir,
+                                           const std::string& case_text);
 
 }  // namespace viscogas::app

@@ -1,6 +1,7 @@
 #pragma once
 // The hydro run loop: steps until the end condition, records the time series, takes
-// snapshots at requested collision counts, reports progress and honours a stop request.
+// snapshots at requested collision counts, reports progress, honours a stop request, hands
+// out checkpoints and continues from one.
 
 #include <functional>
 #include <string>
@@ -36,15 +37,35 @@ struct RunResult {
   std::vector<double> final_state;
 };
 
+// A run between two steps, everything its continuation depends on: the state, the loop's
+// position, the outputs so far and the stepper's part. run() from it takes the steps the
+// uninterrupted run takes (bit for bit if the stepper resumes_exactly()).
+struct RunCheckpoint {
+  double tau = 0;
+  long step = 0;  // steps taken (the series records every series_every-th)
+  std::vector<double> y;
+  std::vector<Diagnostics> series;
+  std::vector<Snapshot> snapshots;
+  StepperCheckpoint stepper;
+  long rhs_evaluations = 0;
+  double wall_seconds = 0;  // of the run so far
+};
+
 struct RunHooks {
-  std::function<bool()> should_stop;  // checked every step
+  std::function<bool()> should_stop;  // checked every step; a stop hands out a checkpoint
+  // Checkpoints: checkpoint_due is asked before every step (it must be cheap); when it says
+  // yes, and when the run stops on request, checkpoint gets the run as it stands.
+  std::function<bool()> checkpoint_due;
+  std::function<void(const RunCheckpoint&)> checkpoint;
   // Progress reports: progress_due is asked after every step (it must be cheap); when it says
   // yes, the full diagnostics of the current state go to progress. Both or neither.
   std::function<bool()> progress_due;
   std::function<void(const Diagnostics&, double fraction)> progress;
 };
 
+// Runs from the initial state y, or, with `from`, continues that checkpoint (y unused; the
+// stepper must be new, and of the method and grid that made it).
 RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, const RunSettings& s,
-              const RunHooks& hooks = {});
+              const RunHooks& hooks = {}, const RunCheckpoint* from = nullptr);
 
 }  // namespace viscogas::hydro

@@ -45,20 +45,54 @@ struct StepperOptions {
   int order = 4;                    // arkode_erk (2-5), arkode_imex (3-5): method order
 };
 
+// One method-specific counter: a count since the start (summed over the parts of a resumed
+// run) or a size (lu_nonzeros: the newest value stands).
+struct StepperCounter {
+  std::string name;
+  long value;
+  bool summed = true;
+};
+
+// What a run checkpoint keeps of its stepper: the counters so far, and whatever else the
+// next step depends on besides (tau, y).
+struct StepperCheckpoint {
+  long steps = 0, restarts = 0, failed = 0;
+  std::vector<std::pair<std::string, long>> counters;  // TimeStepper::counters()
+  std::vector<double> history;  // tvd_ms4: its step and past states; empty for the others
+};
+
 class TimeStepper {
  public:
   virtual ~TimeStepper() = default;
   // Advances y from tau by one step of at most max_dt; returns the step taken.
   virtual double step(RightHandSide& rhs, double tau, std::vector<double>& y, double max_dt) = 0;
   virtual std::string name() const = 0;
-  long steps() const { return steps_; }
-  long restarts() const { return restarts_; }    // tvd_ms4 history restarts
-  long failed_steps() const { return failed_; }  // arkode_* error-test failures
+  // Counts since the start of the run, including the part before a resume.
+  long steps() const { return before_.steps + steps_; }
+  long restarts() const { return before_.restarts + restarts_; }  // tvd_ms4 history restarts
+  long failed_steps() const { return before_.failed + failed_; }  // arkode_* error-test failures
   // Method-specific counters for the run summary (arkode_imex: Newton iterations, ...).
-  virtual std::vector<std::pair<std::string, long>> counters() const { return {}; }
+  std::vector<std::pair<std::string, long>> counters() const;
+
+  // Checkpoints. A stepper made anew and given checkpoint() by resume() takes the same steps
+  // as the one that made it, bit for bit, if resumes_exactly(): the one-step SSP methods
+  // (nothing to keep) and tvd_ms4 (its history is kept). The ARKODE steppers restart their
+  // integrator instead (step size, error history and Newton predictor start afresh), so a
+  // resumed run differs from the uninterrupted one by about the integration error (which a
+  // chaotic flow such as prl2004-hd's then amplifies).
+  StepperCheckpoint checkpoint() const;
+  void resume(const StepperCheckpoint& c);
+  virtual bool resumes_exactly() const { return true; }
 
  protected:
+  // This stepper's own counters since it was made (counters() adds those before a resume).
+  virtual std::vector<StepperCounter> own_counters() const { return {}; }
+  virtual std::vector<double> history() const { return {}; }
+  virtual void restore_history(const std::vector<double>& /*history*/) {}
   long steps_ = 0, restarts_ = 0, failed_ = 0;
+
+ private:
+  StepperCheckpoint before_;  // counters at the checkpoint this stepper resumed from
 };
 
 std::unique_ptr<TimeStepper> make_time_stepper(const StepperOptions& o, std::size_t state_size);

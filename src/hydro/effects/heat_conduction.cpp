@@ -27,12 +27,22 @@ class HeatConduction final : public Effect {
     }
   }
 
+  // The forward-Euler bound of this stencil: Theta_k's own coefficient in add(), the face
+  // kappa^ (means) over the cell's nu, reported as the diffusivity D for which
+  // 2 D (1/hx^2 + 1/hy^2) equals it. (A cell's own 4 kappa^_k / nu_k is not a bound: a dilute
+  // cell beside a hot or dense one sees a face kappa^ up to ~half its neighbour's.)
   void stability(const Context& c, const Fields& f, const Derived& d,
                  StabilityRates& r) const override {
+    const auto& nb = c.nb;
+    const auto& kap = d.transport;
+    const double ax = 1.0 / (c.grid.hx * c.grid.hx), ay = 1.0 / (c.grid.hy * c.grid.hy);
     double m = 0.0;
-    for (std::size_t k = 0; k < c.grid.cells(); ++k)
-      m = std::max(m, 4.0 * d.transport[k] / f.nu[k]);
-    r.diffusivity = std::max(r.diffusivity, m);
+    for (std::size_t k = 0; k < c.grid.cells(); ++k) {
+      const double own = ax * (0.5 * (kap[nb.e[k]] + kap[nb.w[k]]) + kap[k]) +
+                         ay * (0.5 * (kap[nb.n[k]] + kap[nb.s[k]]) + kap[k]);
+      m = std::max(m, 4.0 * own / f.nu[k]);
+    }
+    r.diffusivity = std::max(r.diffusivity, m / (2.0 * (ax + ay)));
   }
 };
 

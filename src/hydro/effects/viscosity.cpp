@@ -29,11 +29,27 @@ class Viscosity final : public Effect {
     }
   }
 
+  // The forward-Euler bound of this stencil: a face velocity's own coefficient in add()
+  // (through tau^_xx at the two cells beside the face and tau^_xy at its two corners) over
+  // the face's nu, reported as the diffusivity D for which 2 D (1/hx^2 + 1/hy^2) equals it.
   void stability(const Context& c, const Fields& f, const Derived& d,
                  StabilityRates& r) const override {
+    const auto& nb = c.nb;
+    const auto& eta = d.transport;
+    const double ax = 1.0 / (c.grid.hx * c.grid.hx), ay = 1.0 / (c.grid.hy * c.grid.hy);
+    auto corner = [&](std::size_t k) {  // eta^ at the lower-left corner of cell k
+      return 0.25 * (eta[k] + eta[nb.w[k]] + eta[nb.s[k]] + eta[nb.s[nb.w[k]]]);
+    };
     double m = 0.0;
-    for (std::size_t k = 0; k < c.grid.cells(); ++k) m = std::max(m, d.transport[k] / f.nu[k]);
-    r.diffusivity = std::max(r.diffusivity, m);
+    for (std::size_t k = 0; k < c.grid.cells(); ++k) {
+      const double ck = corner(k);
+      const double x_face = (ax * (eta[k] + eta[nb.w[k]]) + ay * (corner(nb.n[k]) + ck)) /
+                            (0.5 * (f.nu[k] + f.nu[nb.w[k]]));
+      const double y_face = (ay * (eta[k] + eta[nb.s[k]]) + ax * (corner(nb.e[k]) + ck)) /
+                            (0.5 * (f.nu[k] + f.nu[nb.s[k]]));
+      m = std::max(m, std::max(x_face, y_face));
+    }
+    r.diffusivity = std::max(r.diffusivity, m / (2.0 * (ax + ay)));
   }
 };
 

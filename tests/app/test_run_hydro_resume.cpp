@@ -1,0 +1,131 @@
+// Hydro checkpoints: a run stopped part way, written to checkpoint.bin, read back and
+// continued takes the steps of the uninterrupted run bit for bit (the one-step SSP methods
+// and tvd_ms4, whose history the checkpoint keeps); the ARKODE steppers start afresh and
+// agree to within their tolerance on a smooth flow. End to end through the command line:
+// tests/cli/test_cli.sh.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <viscogas/app/run.hpp>
+#include <viscogas/hydro/initial.hpp>
+#include <viscogas/io/output_dir.hpp>
+
+namespace fs = std::filesystem;
+using namespace viscogas;
+
+namespace {
+
+struct Parts {
+  hydro::RunResult whole, first, rest;
+  hydro::RunCheckpoint checkpoint;  // as read back from the file
+  bool exact = true;
+};
+
+// Runs the case three times: whole; stopped after `stop_after` steps (its checkpoint written
+// to and read from a file); and continued from that checkpoint with new objects.
+Parts run_in_parts(const cases::CaseDocument& c, long stop_after) {
+  Parts p;
+  {
+    app::HydroProblem hp(c);
+    std::vector<double> y;
+    hydro::set_initial_state(hp.rhs->grid(), hp.initial, y);
+    auto stepper = hydro::make_time_stepper(hp.stepper, y.size());
+    p.whole = hydro::run(*hp.rhs, *stepper, y, hp.settings);
+  }
+  const fs::path dir = fs::temp_directory_path() / "viscogas-test-hydro-resume";
+  const io::OutputDir od(dir, true);
+  {
+    app::HydroProblem hp(c);
+    std::vector<double> y;
+    hydro::set_initial_state(hp.rhs->grid(), hp.initial, y);
+    auto stepper = hydro::make_time_stepper(hp.stepper, y.size());
+    hydro::RunHooks hooks;
+    hooks.should_stop = [&] { return stepper->steps() >= stop_after; };
+    hooks.checkpoint = [&](const hydro::RunCheckpoint& k) {
+      app::write_hydro_checkpoint(od, c.to_toml(), k);
+    };
+    p.first = hydro::run(*hp.rhs, *stepper, y, hp.settings, hooks);
+  }
+  p.checkpoint = app::read_hydro_checkpoint(dir, c.to_toml());
+  {
+    app::HydroProblem hp(c);
+    auto stepper = hydro::make_time_stepper(hp.stepper, p.checkpoint.y.size());
+    p.exact = stepper->resumes_exactly();
+    p.rest = hydro::run(*hp.rhs, *stepper, {}, hp.settings, {}, &p.checkpoint);
+  }
+  fs::remove_all(dir);
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("hydro run continued from its checkpoint repeats the uninterrupted run bit for bit",
+          "[unit]") {
+  // The paper's gas on 12 x 12 cells to 2000 collisions per particle (clusters form and
+  // peak at ~660, the limiters active): 710-7716 steps (tvd_ms4 with 1246 restarts of its
+  // history). Stopped after 437 steps, between two recorded rows (series_every = 10), after
+  // two snapshots and before the third.
+  for (const char* method : {"ssp_rk3", "ssp_rk54", "tvd_ms4"}) {
+    INFO(method);
+    const auto c = cases::load_case(
+        "prl2004-hd", {"hydro.nx=12", "hydro.ny=12", "hydro.end.value=2000.0",
+                       std::string("hydro.integrator=\"") + method + "\"",
+                       "output.snapshots=[0.0, 50.0, 1500.0]", "output.modes=[1, 2]"});
+    const Parts p = run_in_parts(c, 437);
+    CHECK(p.exact);
+    CHECK(p.first.status == "interrupted");
+    CHECK(p.checkpoint.step == 437);
+    CHECK(p.checkpoint.snapshots.size() == 2);
+    // tvd_ms4: stopped with its six-step history full (dt, count, 6 x (u, L(u))).
+    if (std::string(method) == "tvd_ms4")
+      CHECK(p.checkpoint.stepper.history.size() == 2 + 12 * p.checkpoint.y.size());
+    REQUIRE(p.whole.status == "completed");
+    REQUIRE(p.rest.status == "completed");
+    CHECK(p.rest.final_state == p.whole.final_state);  // every double, exactly
+    CHECK(p.rest.steps == p.whole.steps);
+    CHECK(p.rest.rhs_evaluations == p.whole.rhs_evaluations);
+    CHECK(p.rest.restarts == p.whole.restarts);
+    REQUIRE(p.rest.series.size() == p.whole.series.size());
+    for (std::size_t i = 0; i < p.whole.series.size(); ++i) {
+      const auto &a = p.whole.series[i], &b = p.rest.series[i];
+      CHECK(a.tau == b.tau);
+      CHECK(a.energy_hcs == b.energy_hcs);
+      CHECK(a.density_variance == b.density_variance);
+      REQUIRE(a.modes.size() == b.modes.size());
+      for (std::size_t m = 0; m < a.modes.size(); ++m) CHECK(a.modes[m].rho == b.modes[m].rho);
+    }
+    REQUIRE(p.rest.snapshots.size() == 3);
+    for (std::size_t q = 0; q < 3; ++q) {
+      CHECK(p.rest.snapshots[q].tau == p.whole.snapshots[q].tau);
+      CHECK(p.rest.snapshots[q].fields.nu == p.whole.snapshots[q].fields.nu);
+      CHECK(p.rest.snapshots[q].fields.wy == p.whole.snapshots[q].fields.wy);
+    }
+  }
+}
+
+TEST_CASE("hydro run with an ARKODE stepper continued from its checkpoint agrees to its tolerance",
+          "[unit]") {
+  // A smooth flow (the Fig. 4 shear mode, k = 0.08, 32 x 4 cells, to tau = 600): the ARKODE
+  // integrator starts afresh at the checkpoint, so the continuation differs from the
+  // uninterrupted run by the integration error only. Tolerance: 100 rtol of the mode
+  // amplitude (rtol = 1e-8; global errors of an adaptive method are a few times the local
+  // tolerance over ~100 steps).
+  for (const char* method : {"arkode_erk", "arkode_imex"}) {
+    INFO(method);
+    const auto c =
+        cases::load_case("shear-mode-k0.08", {"hydro.nx=32", "hydro.ny=4", "hydro.end.value=600.0",
+                                              std::string("hydro.integrator=\"") + method + "\"",
+                                              "hydro.rtol=1e-8", "hydro.atol=1e-12"});
+    const Parts p = run_in_parts(c, 20);
+    CHECK_FALSE(p.exact);
+    REQUIRE(p.whole.status == "completed");
+    REQUIRE(p.rest.status == "completed");
+    CHECK(p.rest.steps > 20);
+    const double a = p.whole.series.back().modes.at(0).w_perp;
+    const double b = p.rest.series.back().modes.at(0).w_perp;
+    INFO("w_perp uninterrupted " << a << ", resumed " << b);
+    CHECK(a > 1e-3);  // the mode is still there to compare
+    CHECK(std::abs(b - a) < 100 * 1e-8 * std::abs(a));
+    CHECK(p.rest.series.back().tau == p.whole.series.back().tau);
+  }
+}
