@@ -424,6 +424,21 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
+// Where each key of the file stands ("file:line:col"), for diagnostics found after
+// validation (CaseDocument::problem). Arrays count as one key.
+void collect_locations(const toml::table& t, const std::string& prefix, const std::string& origin,
+                       std::map<std::string, std::string>& out) {
+  for (const auto& [k, node] : t) {
+    const std::string path =
+        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (const auto* sub = node.as_table()) {
+      collect_locations(*sub, path, origin, out);
+    } else if (const auto& b = node.source().begin; b.line > 0) {
+      out[path] = fmt::format("{}:{}:{}", origin, b.line, b.column);
+    }
+  }
+}
+
 CaseDocument parse_case(const std::string& text, const std::string& origin, const std::string& name,
                         const std::vector<std::string>& overrides) {
   std::vector<Diagnostic> diags;
@@ -471,7 +486,11 @@ CaseDocument parse_case(const std::string& text, const std::string& origin, cons
   diags.insert(diags.end(), v.diagnostics.begin(), v.diagnostics.end());
   if (!diags.empty()) throw CaseError(diags);
 
-  CaseDocument resolved(name, origin, std::move(v.resolved), std::move(v.notes));
+  std::map<std::string, std::string> origins;  // overrides first: they win
+  collect_locations(doc, "", origin, origins);
+  for (const auto& [key, where] : override_origins) origins[key] = where;
+  CaseDocument resolved(name, origin, std::move(v.resolved), std::move(v.notes),
+                        std::move(origins));
   for (const auto& cc : case_schema().cross_checks) {
     bool applies = true;
     for (const auto& c : cc.when) {
@@ -541,11 +560,19 @@ std::vector<CaseListing> list_cases() {
 // --- CaseDocument ------------------------------------------------------------------------------
 
 CaseDocument::CaseDocument(std::string name, fs::path source, toml::table resolved,
-                           std::vector<std::string> notes)
+                           std::vector<std::string> notes,
+                           std::map<std::string, std::string> origins)
     : name_(std::move(name)),
       source_(std::move(source)),
       resolved_(std::move(resolved)),
-      notes_(std::move(notes)) {}
+      notes_(std::move(notes)),
+      origins_(std::move(origins)) {}
+
+Diagnostic CaseDocument::problem(const std::string& key, std::string message) const {
+  if (auto it = origins_.find(key); it != origins_.end())
+    return {it->second, key, std::move(message)};
+  return {source_.string(), key, std::move(message)};  // a default
+}
 
 namespace {
 

@@ -216,7 +216,7 @@ void add_hydro_schema(Schema& s) {
        .check = [](const CaseDocument& c, std::vector<Diagnostic>& d) {
          const auto snaps = c.get_float_array("output.snapshots");
          if (!std::is_sorted(snaps.begin(), snaps.end()))
-           d.push_back({c.source().string(), "output.snapshots", "collision counts must increase"});
+           d.push_back(c.problem("output.snapshots", "collision counts must increase"));
        }});
   s.cross_checks.push_back(
       {.when = {hydro, {"hydro.integrator", {"arkode_imex"}}},
@@ -224,8 +224,8 @@ void add_hydro_schema(Schema& s) {
          // SUNDIALS 6.4 has default IMEX pairs of order 3, 4 and 5 only (arkode_arkstep.h);
          // asked for 2 it silently takes 3.
          if (c.get_int("hydro.order") < 3)
-           d.push_back({c.source().string(), "hydro.order",
-                        "arkode_imex has ARKODE's IMEX pairs of order 3, 4 and 5 only"});
+           d.push_back(c.problem("hydro.order",
+                                 "arkode_imex has ARKODE's IMEX pairs of order 3, 4 and 5 only"));
        }});
   s.cross_checks.push_back(
       {.when = {hydro}, .check = [](const CaseDocument& c, std::vector<Diagnostic>& d) {
@@ -234,27 +234,29 @@ void add_hydro_schema(Schema& s) {
            return std::find(eff.begin(), eff.end(), e) != eff.end();
          };
          const auto model = c.get_string("collision.model");
-         const std::string src = c.source().string();
          if (has("density_heat_flux") && model != "viscoelastic")
-           d.push_back({src, "hydro.effects",
-                        "density_heat_flux vanishes unless collision.model = \"viscoelastic\" (mu "
-                        "= O(delta')); remove it"});
+           d.push_back(
+               c.problem("hydro.effects",
+                         "density_heat_flux vanishes unless collision.model = \"viscoelastic\" (mu "
+                         "= O(delta')); remove it"));
          if (has("cooling") && model == "elastic")
            d.push_back(
-               {src, "hydro.effects", "cooling vanishes for elastic collisions; remove it"});
+               c.problem("hydro.effects", "cooling vanishes for elastic collisions; remove it"));
          if (has("viscous_heating") && !has("viscosity"))
-           d.push_back({src, "hydro.effects",
-                        "viscous_heating is the energy that viscosity dissipates: enable viscosity "
-                        "with it"});
+           d.push_back(c.problem(
+               "hydro.effects",
+               "viscous_heating is the energy that viscosity dissipates: enable viscosity "
+               "with it"));
          const auto modes = c.get_int_array("output.modes");
          for (auto m : modes)
            if (m > c.get_int("hydro.nx") / 2)
-             d.push_back({src, "output.modes",
-                          fmt::format("wave index {} exceeds nx/2 = {} (not resolved)", m,
-                                      c.get_int("hydro.nx") / 2)});
+             d.push_back(c.problem("output.modes",
+                                   fmt::format("wave index {} exceeds nx/2 = {} (not resolved)", m,
+                                               c.get_int("hydro.nx") / 2)));
          if (c.has("hydro.initial.mode_index") &&
              c.get_int("hydro.initial.mode_index") > c.get_int("hydro.nx") / 2)
-           d.push_back({src, "hydro.initial.mode_index", "wave index exceeds nx/2 (not resolved)"});
+           d.push_back(
+               c.problem("hydro.initial.mode_index", "wave index exceeds nx/2 (not resolved)"));
        }});
 }
 

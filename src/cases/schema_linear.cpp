@@ -107,14 +107,14 @@ void add_linear_schema(Schema& s) {
   s.cross_checks.push_back(
       {.when = {linear}, .check = [](const CaseDocument& c, std::vector<Diagnostic>& d) {
          if (c.get_float_array("linear.k").empty() && c.get_float_array("linear.box_sides").empty())
-           d.push_back(
-               {c.source().string(), "linear.k",
-                "give at least one wavenumber in linear.k or one box side in linear.box_sides"});
+           d.push_back(c.problem(
+               "linear.k",
+               "give at least one wavenumber in linear.k or one box side in linear.box_sides"));
          if (c.get_string("collision.model") == "constant")
-           d.push_back(
-               {c.source().string(), "collision.model",
-                "the linear module solves the paper's Eqs. (Fmodes1-4) for viscoelastic particles; "
-                "use collision.model = \"viscoelastic\" or \"elastic\" (the limit delta = 0)"});
+           d.push_back(c.problem(
+               "collision.model",
+               "the linear module solves the paper's Eqs. (Fmodes1-4) for viscoelastic particles; "
+               "use collision.model = \"viscoelastic\" or \"elastic\" (the limit delta = 0)"));
        }});
 }
 

@@ -52,21 +52,21 @@ void add_md_schema(Schema& s) {
       {.when = {md}, .check = [](const CaseDocument& c, std::vector<Diagnostic>& d) {
          const auto g = c.get_int_array("output.fields_grid");
          if (!g.empty() && g.size() != 2)
-           d.push_back({c.source().string(), "output.fields_grid",
-                        "give two cell counts [nx, ny], or [] for none"});
+           d.push_back(
+               c.problem("output.fields_grid", "give two cell counts [nx, ny], or [] for none"));
          const auto n = c.get_int("gas.N");
          if (n < 16) {
-           d.push_back({c.source().string(), "gas.N", "the md module needs at least 16 disks"});
+           d.push_back(c.problem("gas.N", "the md module needs at least 16 disks"));
            return;
          }
          // The initial state is a square lattice filling the box (physics.md s.7).
          const auto disks = static_cast<std::size_t>(n);
          const double phi_max = md::initial_lattice_phi_limit(disks);
          if (c.get_float("gas.phi") >= phi_max)
-           d.push_back({c.source().string(), "gas.phi",
-                        fmt::format("the md module starts from a square lattice of {0} x {0} "
-                                    "sites, which holds {1} disks only below phi = {2:.4f}",
-                                    md::initial_lattice_side(disks), n, phi_max)});
+           d.push_back(c.problem(
+               "gas.phi", fmt::format("the md module starts from a square lattice of {0} x {0} "
+                                      "sites, which holds {1} disks only below phi = {2:.4f}",
+                                      md::initial_lattice_side(disks), n, phi_max)));
        }});
 }
 

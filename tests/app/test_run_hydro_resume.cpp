@@ -32,7 +32,9 @@ Parts run_in_parts(const cases::CaseDocument& c, long stop_after) {
     auto stepper = hydro::make_time_stepper(hp.stepper, y.size());
     p.whole = hydro::run(*hp.rhs, *stepper, y, hp.settings);
   }
-  const fs::path dir = fs::temp_directory_path() / "viscogas-test-hydro-resume";
+  // One directory per method: CTest runs the two test cases below in parallel.
+  const fs::path dir = fs::temp_directory_path() /
+                       ("viscogas-test-hydro-resume-" + c.get_string("hydro.integrator"));
   const io::OutputDir od(dir, true);
   {
     app::HydroProblem hp(c);

@@ -126,6 +126,35 @@ tau_end = 10.0
   CHECK_THAT(text, Contains("use collision.model = \"viscoelastic\" or \"elastic\""));
 }
 
+TEST_CASE("cross-key problems are located where the user gave the key", "[unit]") {
+  // At its line in the file, at its --set override, or at the file when it is a default.
+  const std::string imex = R"(description = "d"
+module = "hydro"
+[hydro]
+integrator = "arkode_imex"
+order = 2
+[hydro.end]
+unit = "tau"
+value = 1.0
+[hydro.initial]
+kind = "uniform"
+)";
+  CHECK_THAT(all_text(diagnostics_of(imex)),
+             Contains("t.toml:5:9: hydro.order: arkode_imex has ARKODE's IMEX pairs"));
+  CHECK_THAT(all_text(diagnostics_of(imex, {"hydro.order=2"})),
+             Contains("--set hydro.order=2: hydro.order: arkode_imex has"));
+  const auto d = diagnostics_of(kMinimal, {"collision.model=constant", "collision.eps=0.9"});
+  CHECK_THAT(all_text(d), Contains("--set collision.model=constant: collision.model: the linear "
+                                   "module solves"));
+  const auto defaults = diagnostics_of(R"(description = "d"
+module = "linear"
+[linear]
+system = "shear"
+tau_end = 10.0
+)");
+  CHECK_THAT(all_text(defaults), Contains("t.toml: linear.k: give at least one wavenumber"));
+}
+
 TEST_CASE("overrides (--set) are applied, typed, and reported by their origin", "[unit]") {
   const auto c =
       parse_case(kMinimal, "t.toml", "t",

@@ -7,6 +7,7 @@
 #include <toml++/toml.h>
 
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -35,8 +36,10 @@ class CaseError : public std::runtime_error {
 // The resolved, validated case. Accessors take full dotted paths of schema keys.
 class CaseDocument {
  public:
+  // origins: where the user gave each key, "--set key=value" or "file:line:col".
   CaseDocument(std::string name, std::filesystem::path source, toml::table resolved,
-               std::vector<std::string> notes = {});
+               std::vector<std::string> notes = {},
+               std::map<std::string, std::string> origins = {});
   const std::string& name() const { return name_; }
   const std::filesystem::path& source() const { return source_; }
   const toml::table& table() const { return resolved_; }
@@ -45,6 +48,9 @@ class CaseDocument {
   const std::vector<std::string>& notes() const { return notes_; }
   // The resolved case as TOML text (what `viscogas show` prints and outputs embed).
   std::string to_toml() const;
+  // A problem with `key` found after validation (the schema's cross checks), located where
+  // the user gave the key: its --set override, its line in the file, or the file (default).
+  Diagnostic problem(const std::string& key, std::string message) const;
 
   bool has(const std::string& path) const;
   double get_float(const std::string& path) const;
@@ -61,6 +67,7 @@ class CaseDocument {
   std::filesystem::path source_;
   toml::table resolved_;
   std::vector<std::string> notes_;
+  std::map<std::string, std::string> origins_;
 };
 
 // Directory of named cases: $VISCOGAS_CASES if set, else the source tree's cases/.
