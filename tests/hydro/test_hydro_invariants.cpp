@@ -134,24 +134,27 @@ TEST_CASE("a nonzero total momentum is conserved to round-off without cooling", 
 
 TEST_CASE("density and temperature stay positive next to near-vacuum", "[stability]") {
   // A density mode with a minimum of 1e-3 collapses and rebounds; with the TVD limiters
-  // every cell stays positive (the run stops with a failure status if one does not).
-  for (auto lim : {hydro::Limiter::kKoren, hydro::Limiter::kVanLeer, hydro::Limiter::kMinmod}) {
-    Setup s(64, 4, 300.0, kAllEffects, "viscoelastic", {}, lim);
-    hydro::InitialCondition ic;
-    ic.kind = "density_mode";
-    ic.amplitude = 0.999;
-    const auto r = s.run(s.initial(ic), "ssp_rk3", 600.0);
-    INFO("status " << r.status);
-    CHECK(r.status == "completed");
-    double nu_min = 1, th_min = 1;
-    for (const auto& d : r.series) {
-      nu_min = std::min(nu_min, d.nu_min);
-      th_min = std::min(th_min, d.theta_min);
+  // every cell stays positive (the run stops with a failure status if one does not): every
+  // limiter with ssp_rk3, every time stepper with Koren's (the ARKODE ones at rtol 1e-6).
+  for (auto lim : {hydro::Limiter::kKoren, hydro::Limiter::kVanLeer, hydro::Limiter::kMinmod})
+    for (const auto& method : hydro::time_stepper_names()) {
+      if (lim != hydro::Limiter::kKoren && method != "ssp_rk3") continue;
+      Setup s(64, 4, 300.0, kAllEffects, "viscoelastic", {}, lim);
+      hydro::InitialCondition ic;
+      ic.kind = "density_mode";
+      ic.amplitude = 0.999;
+      const auto r = s.run(s.initial(ic), method, 600.0, 0.8, {}, 1e-6);
+      INFO(method << ", limiter " << static_cast<int>(lim) << ": status " << r.status);
+      CHECK(r.status == "completed");
+      double nu_min = 1, th_min = 1;
+      for (const auto& d : r.series) {
+        nu_min = std::min(nu_min, d.nu_min);
+        th_min = std::min(th_min, d.theta_min);
+      }
+      CHECK(nu_min > 0.0);
+      CHECK(th_min > 0.0);
+      CHECK(nu_min < 0.01);  // the test does reach near-vacuum
     }
-    CHECK(nu_min > 0.0);
-    CHECK(th_min > 0.0);
-    CHECK(nu_min < 0.01);  // the test does reach near-vacuum
-  }
 }
 
 TEST_CASE("a forward-Euler step of dt_FE makes no new extremum through the diffusive stencils",
