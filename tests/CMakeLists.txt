@@ -38,3 +38,6 @@ set_tests_properties("cli: every case in cases/ validates" PROPERTIES LABELS cli
 add_test(NAME "cli: tools/md_ensemble.py runs, summarises and resumes seeds"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_md_ensemble.sh $<TARGET_FILE:viscogas>)
 set_tests_properties("cli: tools/md_ensemble.py runs, summarises and resumes seeds" PROPERTIES LABELS cli)
+add_test(NAME "cli: tools/convergence.py runs tolerance and step studies"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_convergence.sh $<TARGET_FILE:viscogas>)
+set_tests_properties("cli: tools/convergence.py runs tolerance and step studies" PROPERTIES LABELS cli)

@@ -29,8 +29,6 @@ import argparse
 import json
 import math
 import pathlib
-import signal
-import subprocess
 import sys
 
 import h5py
@@ -41,6 +39,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from case_runs import run_case  # noqa: E402
 from plot_md import second_order, text  # noqa: E402
 
 HCS_TOLERANCE = 0.1  # the end of the HCS: E off the cooling law by more than this
@@ -59,58 +58,6 @@ def parse_seeds(spec):
     if not seeds or min(seeds) < 0 or len(set(seeds)) != len(seeds):
         raise argparse.ArgumentTypeError(f"--seeds {spec}: give distinct seeds >= 0")
     return seeds
-
-
-def status_of(run_dir):
-    """('completed', its summary), ('interrupted', None) if there is a checkpoint to resume
-    from, or (None, None) if nothing there is usable."""
-    path = run_dir / "summary.json"
-    summary = json.loads(path.read_text()) if path.exists() else {}
-    if summary.get("status") == "completed":
-        return "completed", summary
-    if (run_dir / "checkpoint.bin").exists():
-        return "interrupted", None
-    return None, None
-
-
-def run_seed(args, seed, run_dir):
-    overrides = []
-    for kv in args.set + [f"seed={seed}"]:
-        overrides += ["--set", kv]
-    cmd = [args.viscogas, "run", args.case, "--out", str(run_dir)] + overrides
-    if args.quiet:
-        cmd.append("--quiet")
-    state, summary = status_of(run_dir)
-    if state == "completed":
-        # Only if it is this seed's run of this case (viscogas checks that itself on --resume).
-        wanted = subprocess.run([args.viscogas, "show", args.case] + overrides, check=True,
-                                capture_output=True, text=True).stdout
-        held = summary["resolved_case"]
-        if held.strip() != wanted.strip():
-            sys.exit(f"md_ensemble: {run_dir} holds a run of another case or other --set "
-                     "options; give another OUT_DIR")
-        return "already completed"
-    if state == "interrupted":
-        cmd += ["--resume", str(run_dir)]
-    elif run_dir.exists():
-        cmd.append("--force")  # neither complete nor resumable: start it anew
-    # Ctrl-C reaches the run (same process group) and it checkpoints; this script only
-    # waits for it (Python's own handling would kill it before its checkpoint is written).
-    # A SIGTERM sent to this script is passed on to the run.
-    proc = subprocess.Popen(cmd)
-    old_int = signal.signal(signal.SIGINT, signal.SIG_IGN)
-    old_term = signal.signal(signal.SIGTERM, lambda signum, frame: proc.send_signal(signum))
-    try:
-        code = proc.wait()
-    finally:
-        signal.signal(signal.SIGINT, old_int)
-        signal.signal(signal.SIGTERM, old_term)
-    if code == 130:
-        sys.exit(f"md_ensemble: seed {seed} interrupted (checkpoint in {run_dir}); "
-                 "the same command continues it")
-    if code != 0:
-        sys.exit(f"md_ensemble: seed {seed}: `{' '.join(cmd)}` exited with {code}")
-    return "resumed" if state == "interrupted" else "run"
 
 
 def measure(run_dir):
@@ -182,7 +129,8 @@ def main():
     per_seed, curves = [], []
     for seed in args.seeds:
         run_dir = args.out_dir / f"seed-{seed}"
-        how = run_seed(args, seed, run_dir)
+        how = run_case(args.viscogas, args.case, args.set + [f"seed={seed}"], run_dir,
+                       args.quiet, "md_ensemble", f"seed {seed}")
         m, curve = measure(run_dir)
         per_seed.append(m)
         curves.append((seed, curve))

@@ -58,6 +58,7 @@ void run_linear(const cases::CaseDocument& c, const RunOptions& opts, const io::
   // --- summary.json ---
   nlohmann::json j = provenance(c, opts);
   j["module"] = "linear";
+  j["status"] = "completed";  // a linear run that fails (CVODE) throws and writes no summary
   j["system"] = c.get_string("linear.system");
   j["parameters"] = {{"n", gas.number_density()},
                      {"g2", gas.g2()},

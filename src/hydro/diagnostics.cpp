@@ -35,7 +35,7 @@ Diagnostics diagnose(const RightHandSide& rhs, double tau, const std::vector<dou
   d.collisions = y[L.clock()];
   d.time = rhs.frame().time(tau);
   d.t_h_ratio = rhs.frame().temperature_ratio(tau);
-  double mass = 0, heat = 0, energy = 0, nu2 = 0, px = 0, py = 0;
+  double mass = 0, heat = 0, energy = 0, px = 0, py = 0;
   d.nu_min = d.theta_min = INFINITY;
   d.nu_max = d.theta_max = -INFINITY;
   for (std::size_t k = 0; k < n; ++k) {
@@ -44,7 +44,6 @@ Diagnostics diagnose(const RightHandSide& rhs, double tau, const std::vector<dou
         !std::isfinite(y[L.py() + k]))
       d.finite = false;
     mass += nu;
-    nu2 += nu * nu;
     heat += nu * th;
     energy += nu * (th + c.wx[k] * c.wx[k] + c.wy[k] * c.wy[k]);
     px += y[L.px() + k];
@@ -61,7 +60,12 @@ Diagnostics diagnose(const RightHandSide& rhs, double tau, const std::vector<dou
   d.momentum_y = vscale * py * area;
   d.energy_hcs = energy / mass;
   d.mean_theta = heat / mass;
-  d.density_variance = nu2 / cells - (mass / cells) * (mass / cells);
+  // Two passes: mean(nu^2) - mean(nu)^2 loses the digits of a small variance (a shear
+  // mode's 6e-9 kept ~7 of them).
+  const double mean_nu = mass / cells;
+  double var = 0.0;
+  for (std::size_t k = 0; k < n; ++k) var += (c.nu[k] - mean_nu) * (c.nu[k] - mean_nu);
+  d.density_variance = var / cells;
   // Wave vectors along x: sum each column first, then apply the column's phase.
   std::vector<double> col_r(static_cast<std::size_t>(g.nx), 0.0), col_x(col_r), col_y(col_r);
   if (!mode_indices.empty())
