@@ -1,4 +1,6 @@
+#include <cstring>
 #include <viscogas/app/run.hpp>
+#include <viscogas/io/binary.hpp>
 #include <viscogas/io/output_dir.hpp>
 
 #include "viscogas_version.h"  // generated at build time: VISCOGAS_VERSION_STRING
@@ -22,6 +24,22 @@ void write_provenance(io::Hdf5File& h5, const cases::CaseDocument& c, const RunO
   h5.attribute("/", "command_line", opts.command_line);
   h5.attribute("/", "seed", static_cast<long long>(c.get_int("seed")));
   h5.attribute("/", "resolved_case", c.to_toml());
+}
+
+std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&magic)[8],
+                              const std::string& kind, const std::string& case_text) {
+  std::ifstream i(file, std::ios::binary);
+  if (!i) throw cases::CaseError({{file.string(), "", "no checkpoint to resume from"}});
+  char word[8];
+  i.read(word, 8);
+  if (!i || std::memcmp(word, magic, 8) != 0)
+    throw cases::CaseError({{file.string(), "", "not a viscogas " + kind + " checkpoint"}});
+  if (io::get_string(i) != case_text)
+    throw cases::CaseError(
+        {{file.string(), "",
+          "the checkpoint was made with a different resolved case; resume with the same case and "
+          "--set options (its case.toml is in the same directory)"}});
+  return i;
 }
 
 std::filesystem::path run_case(const cases::CaseDocument& c, const RunOptions& opts) {

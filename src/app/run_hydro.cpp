@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <optional>
 #include <viscogas/app/interrupt.hpp>
@@ -88,17 +87,7 @@ void write_hydro_checkpoint(const io::OutputDir& od, const std::string& case_tex
 hydro::RunCheckpoint read_hydro_checkpoint(const std::filesystem::path& dir,
                                            const std::string& case_text) {
   const auto file = dir / "checkpoint.bin";
-  std::ifstream i(file, std::ios::binary);
-  if (!i) throw cases::CaseError({{file.string(), "", "no checkpoint to resume from"}});
-  char magic[8];
-  i.read(magic, 8);
-  if (!i || std::memcmp(magic, kMagic, 8) != 0)
-    throw cases::CaseError({{file.string(), "", "not a viscogas hydro checkpoint"}});
-  if (get_string(i) != case_text)
-    throw cases::CaseError(
-        {{file.string(), "",
-          "the checkpoint was made with a different resolved case; resume with the same case and "
-          "--set options (its case.toml is in the same directory)"}});
+  std::ifstream i = open_checkpoint(file, kMagic, "hydro", case_text);
   hydro::RunCheckpoint k;
   get(i, k.tau), get(i, k.step), get(i, k.rhs_evaluations), get(i, k.wall_seconds);
   get_vec(i, k.y);

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
-#include <cstring>
 #include <fstream>
 #include <numbers>
 #include <optional>
@@ -20,7 +19,7 @@
 namespace viscogas::app {
 namespace {
 
-using io::get, io::get_vec, io::get_string, io::put, io::put_vec, io::put_string;
+using io::get, io::get_vec, io::put, io::put_vec, io::put_string;
 
 struct Row {
   double collisions, time, energy, hcs_collisions, hcs_time, pressure, kurtosis, px, py;
@@ -115,17 +114,7 @@ void write_checkpoint(const io::OutputDir& od, const std::string& case_text,
 
 void read_checkpoint(const std::filesystem::path& file, const std::string& case_text,
                      md::EngineState& e, RunnerState& r) {
-  std::ifstream i(file, std::ios::binary);
-  if (!i) throw cases::CaseError({{file.string(), "", "no checkpoint to resume from"}});
-  char magic[8];
-  i.read(magic, 8);
-  if (!i || std::memcmp(magic, kMagic, 8) != 0)
-    throw cases::CaseError({{file.string(), "", "not a viscogas md checkpoint"}});
-  if (get_string(i) != case_text)
-    throw cases::CaseError(
-        {{file.string(), "",
-          "the checkpoint was made with a different resolved case; resume with the same case and "
-          "--set options (its case.toml is in the same directory)"}});
+  std::ifstream i = open_checkpoint(file, kMagic, "md", case_text);
   get_vec(i, e.disks);
   get_vec(i, e.counts);
   get(i, e.scale), get(i, e.time_before), get(i, e.energy_ref), get(i, e.stats);

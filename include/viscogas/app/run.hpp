@@ -1,6 +1,7 @@
 #pragma once
 // Running a validated case: dispatch on `module`, provenance, output files.
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <viscogas/cases/case.hpp>
@@ -27,6 +28,12 @@ std::string version();
 // Provenance written into every output: version, case name and source, resolved case, seed.
 nlohmann::json provenance(const cases::CaseDocument& c, const RunOptions& opts);
 void write_provenance(io::Hdf5File& h5, const cases::CaseDocument& c, const RunOptions& opts);
+
+// Opens a checkpoint file of an md or hydro run for reading, past its header: its magic
+// word must be `magic` (else "not a viscogas <kind> checkpoint"), and it must have been made
+// with the resolved case case_text. CaseError if not, or if there is no such file.
+std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&magic)[8],
+                              const std::string& kind, const std::string& case_text);
 
 // Runs the case; returns the output directory.
 std::filesystem::path run_case(const cases::CaseDocument& c, const RunOptions& opts);
