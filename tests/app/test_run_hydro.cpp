@@ -1,6 +1,6 @@
 // End to end: the paper's hydro run (prl2004-hd, 50x50 cells to 70 000 collisions per
-// particle) stays numerically sound, and clusters form and dissolve (issue 3). About 90 s.
-// And the same case with the IMEX stepper, briefly.
+// particle) stays numerically sound, and clusters form and dissolve (issue 3), with ssp_rk3
+// and with ssp_rk54: 60-90 s each. And the same case with the IMEX stepper, briefly.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -12,11 +12,13 @@
 namespace fs = std::filesystem;
 using namespace viscogas;
 
-TEST_CASE("prl2004-hd: no NaN, n and T positive, clusters form and dissolve, E leaves the Haff law",
-          "[stability]") {
-  const fs::path out = fs::temp_directory_path() / "viscogas-test-prl2004-hd";
+namespace {
+
+// The full paper run with one stepper: sound, and the clusters' story of the paper.
+void check_paper_run(const std::string& method) {
+  const fs::path out = fs::temp_directory_path() / ("viscogas-test-prl2004-hd-" + method);
   fs::remove_all(out);
-  const auto c = cases::load_case("prl2004-hd");
+  const auto c = cases::load_case("prl2004-hd", {"hydro.integrator=\"" + method + "\""});
   app::run_case(c, {out, false, true, "test"});
   for (const auto& f : {"summary.json", "results.h5", "fields.xdmf", "case.toml"})
     CHECK(fs::exists(out / f));
@@ -40,6 +42,21 @@ TEST_CASE("prl2004-hd: no NaN, n and T positive, clusters form and dissolve, E l
   CHECK(m["hcs_energy_deviates_10pc"].is_number());
   CHECK(m["hcs_energy_deviates_10pc"].get<double>() < m["density_variance_peak"].get<double>());
   fs::remove_all(out);
+}
+
+}  // namespace
+
+TEST_CASE("prl2004-hd: no NaN, n and T positive, clusters form and dissolve, E leaves the Haff law",
+          "[stability]") {
+  check_paper_run("ssp_rk3");  // the case's own stepper
+}
+
+TEST_CASE("prl2004-hd with ssp_rk54: the same, at 1.2 dt_FE per step", "[stability]") {
+  // ssp_rk54 steps 1.5x further than ssp_rk3 relative to the forward-Euler bound, so it
+  // fails first where the bound is wrong: with the cells' own diffusivities in place of the
+  // stencils' it blew up at ~750 collisions per particle (docs/hydro.md). A separate test
+  // case, so that CTest runs it beside the ssp_rk3 one.
+  check_paper_run("ssp_rk54");
 }
 
 TEST_CASE("prl2004-hd with arkode_imex: runs end to end and reports its Newton and KLU work",
