@@ -182,12 +182,13 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
   const std::string case_text = c.to_toml();
   std::optional<hydro::RunCheckpoint> from;
   if (!opts.resume_dir.empty()) from = read_hydro_checkpoint(od.path(), case_text);
-  std::vector<double> y;
-  hydro::set_initial_state(p.rhs->grid(), p.initial, y);
-  if (from && from->y.size() != y.size())
+  const std::size_t size = p.rhs->layout().size();
+  if (from && from->y.size() != size)
     throw cases::CaseError({{od.final_path("checkpoint.bin").string(), "",
                              "the checkpoint's state does not fit the case's grid"}});
-  auto stepper = hydro::make_time_stepper(p.stepper, y.size());
+  std::vector<double> y;  // the initial state, unless the run continues a checkpoint
+  if (!from) hydro::set_initial_state(p.rhs->grid(), p.initial, y);
+  auto stepper = hydro::make_time_stepper(p.stepper, size);
   hydro::RunHooks hooks;
   hooks.should_stop = stop_requested;
   // Checkpoints every hydro.checkpoint_minutes of wall time and when interrupted. Any step

@@ -64,7 +64,7 @@ Parts run_in_parts(const cases::CaseDocument& c, long stop_after) {
 TEST_CASE("hydro run continued from its checkpoint repeats the uninterrupted run bit for bit",
           "[unit]") {
   // The paper's gas on 12 x 12 cells to 2000 collisions per particle (clusters form and
-  // peak at ~660, the limiters active): 710-7716 steps (tvd_ms4 with 1246 restarts of its
+  // peak at ~660, the limiters active): 699-8364 steps (tvd_ms4 with 19 restarts of its
   // history). Stopped after 437 steps, between two recorded rows (series_every = 10), after
   // two snapshots and before the third.
   for (const char* method : {"ssp_rk3", "ssp_rk54", "tvd_ms4"}) {

@@ -11,8 +11,9 @@
 //               We did not have Shu's printed coefficients; these are the optimum of the
 //               order and SSP conditions, computed by tools/derive_ssp_multistep.py (which
 //               reproduces Shu's third-order 4-step scheme 16/27, 11/27 exactly); tests
-//               check order 4. Constant step: started, and restarted whenever the stable
-//               step changes by more than the case allows, with ssp_rk54 steps.
+//               check order 4. Constant step: 0.8 of the stable step when (re)started, kept
+//               while it stays within [0.5, 1] of the stable step; started, and restarted
+//               when it leaves that band, with ssp_rk54 steps.
 //   arkode_erk  SUNDIALS ARKODE ERKStep, adaptive with rtol/atol; `order` picks ARKODE's
 //               default table of that order (4: Zonneveld 5(3)4).
 //   arkode_imex SUNDIALS ARKODE ARKStep, additive Runge-Kutta (IMEX), adaptive with
