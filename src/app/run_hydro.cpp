@@ -27,17 +27,9 @@ hydro::Limiter limiter_of(const std::string& s) {
   return hydro::Limiter::kUpwind1;
 }
 
-// First collision count at which pred(row) holds, or NaN.
-template <typename Pred>
-double first_collisions(const std::vector<hydro::Diagnostics>& s, Pred pred) {
-  for (const auto& d : s)
-    if (pred(d)) return d.collisions;
-  return NAN;
-}
-
 using io::get, io::get_vec, io::get_string, io::put, io::put_vec, io::put_string;
 
-constexpr char kMagic[8] = {'V', 'G', 'H', 'D', 'C', 'K', 'P', '1'};
+constexpr char kMagic[8] = {'V', 'G', 'H', 'D', 'C', 'K', 'P', '2'};
 
 void put_diagnostics(std::ostream& o, const hydro::Diagnostics& d) {
   for (double v :
@@ -67,6 +59,7 @@ void write_hydro_checkpoint(const io::OutputDir& od, const std::string& case_tex
     put_string(o, case_text);
     put(o, k.tau), put(o, k.step), put(o, k.rhs_evaluations), put(o, k.wall_seconds);
     put_vec(o, k.y);
+    put(o, k.milestones);
     put(o, k.stepper.steps), put(o, k.stepper.restarts), put(o, k.stepper.failed);
     put<std::uint64_t>(o, k.stepper.counters.size());
     for (const auto& [name, value] : k.stepper.counters) put_string(o, name), put(o, value);
@@ -91,6 +84,7 @@ hydro::RunCheckpoint read_hydro_checkpoint(const std::filesystem::path& dir,
   hydro::RunCheckpoint k;
   get(i, k.tau), get(i, k.step), get(i, k.rhs_evaluations), get(i, k.wall_seconds);
   get_vec(i, k.y);
+  get(i, k.milestones);
   get(i, k.stepper.steps), get(i, k.stepper.restarts), get(i, k.stepper.failed);
   std::uint64_t n = 0;
   get(i, n);
@@ -260,30 +254,7 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
     for (const auto& d : s) v.push_back(get(d));
     return v;
   };
-  // --- milestones of the run, in collisions per particle ---
-  double var_peak = 0, c_peak = NAN, nu_min = INFINITY, th_min = INFINITY, nu_max = 0;
-  for (const auto& d : s) {
-    if (d.density_variance > var_peak) {
-      var_peak = d.density_variance;
-      c_peak = d.collisions;
-    }
-    nu_min = std::min(nu_min, d.nu_min);
-    nu_max = std::max(nu_max, d.nu_max);
-    th_min = std::min(th_min, d.theta_min);
-  }
-  const double var0 = s.front().density_variance;
-  const double c_cluster = first_collisions(s, [&](const auto& d) {
-    return d.density_variance > 10 * var0 && d.density_variance > 1e-3;
-  });
-  // Dissolved: from here to the end of the run the variance stays below 10% of its peak.
-  double c_dissolved = NAN;
-  for (auto it = s.rbegin();
-       it != s.rend() && it->collisions > c_peak && it->density_variance < 0.1 * var_peak; ++it)
-    c_dissolved = it->collisions;
-  const double hcs1 =
-      first_collisions(s, [&](const auto& d) { return std::abs(d.energy_hcs / e0 - 1) > 0.01; });
-  const double hcs10 =
-      first_collisions(s, [&](const auto& d) { return std::abs(d.energy_hcs / e0 - 1) > 0.10; });
+  const hydro::Milestones& m = r.milestones;  // tracked at every step (simulation.hpp)
 
   nlohmann::json j = provenance(c, opts);
   j["module"] = "hydro";
@@ -315,15 +286,18 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
                 {"mass", f.mass},
                 {"momentum", {f.momentum_x, f.momentum_y}},
                 {"density_variance", f.density_variance}};
-  j["extremes_over_run"] = {{"nu_min", nu_min}, {"nu_max", nu_max}, {"theta_min", th_min}};
+  j["extremes_over_run"] = {{"nu_min", m.nu_min}, {"nu_max", m.nu_max}, {"theta_min", m.theta_min}};
   j["conservation"] = {{"mass_relative_drift", (f.mass - s.front().mass) / s.front().mass},
                        {"momentum_final", {f.momentum_x, f.momentum_y}}};
   j["milestones_collisions"] = {
-      {"hcs_energy_deviates_1pc", hcs1},  {"hcs_energy_deviates_10pc", hcs10},
-      {"clusters_form", c_cluster},  // density variance > 10x initial (and > 1e-3)
-      {"density_variance_peak", c_peak},  {"density_variance_peak_value", var_peak},
-      {"clusters_dissolved", c_dissolved}};  // variance below 10% of its peak for the rest of the
-                                             // run
+      // NaN (never) is written as null
+      {"hcs_energy_deviates_1pc", m.hcs_1pc},
+      {"hcs_energy_deviates_10pc", m.hcs_10pc},
+      {"clusters_form", m.clusters_form},  // variance > 10x initial (and > 1e-3)
+      {"density_variance_peak", m.variance_peak_at},
+      {"density_variance_peak_value", m.variance_peak},
+      // below 10% of its peak from here to the end of the run
+      {"clusters_dissolved", m.clusters_dissolved}};
   nlohmann::json snaps = nlohmann::json::array();
   for (const auto& sn : r.snapshots)
     snaps.push_back({{"tau", sn.tau}, {"collisions", sn.collisions}});

@@ -4,6 +4,31 @@
 
 namespace viscogas::hydro {
 
+void Milestones::update(const Diagnostics& d) {
+  if (std::isnan(energy0)) {
+    energy0 = d.energy_hcs;
+    variance0 = d.density_variance;
+  }
+  const double c = d.collisions, var = d.density_variance;
+  const double off = std::abs(d.energy_hcs / energy0 - 1.0);
+  if (std::isnan(hcs_1pc) && off > 0.01) hcs_1pc = c;
+  if (std::isnan(hcs_10pc) && off > 0.10) hcs_10pc = c;
+  if (std::isnan(clusters_form) && var > 10.0 * variance0 && var > 1e-3) clusters_form = c;
+  if (var > variance_peak) {
+    variance_peak = var;
+    variance_peak_at = c;
+  }
+  // Above 10% of the peak so far: not dissolved (yet). Once the peak is final this is
+  // exactly "below 10% of the peak from here to the end"; before it, the peak step resets.
+  if (var >= 0.1 * variance_peak)
+    clusters_dissolved = NAN;
+  else if (std::isnan(clusters_dissolved))
+    clusters_dissolved = c;
+  nu_min = std::min(nu_min, d.nu_min);
+  nu_max = std::max(nu_max, d.nu_max);
+  theta_min = std::min(theta_min, d.theta_min);
+}
+
 RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, const RunSettings& s,
               const RunHooks& hooks, const RunCheckpoint* from) {
   using clock = std::chrono::steady_clock;
@@ -20,6 +45,7 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
     y = from->y;
     r.series = from->series;
     r.snapshots = from->snapshots;
+    r.milestones = from->milestones;
     stepper.resume(from->stepper);
     evaluations_before = from->rhs_evaluations;
     wall_before = from->wall_seconds;
@@ -28,7 +54,7 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
     return wall_before + std::chrono::duration<double>(clock::now() - start).count();
   };
   auto checkpoint = [&] {
-    hooks.checkpoint({tau, step, y, r.series, r.snapshots, stepper.checkpoint(),
+    hooks.checkpoint({tau, step, y, r.series, r.snapshots, r.milestones, stepper.checkpoint(),
                       evaluations_before + rhs.evaluations(), wall()});
   };
   std::size_t next_snapshot = r.snapshots.size();  // snapshots are taken in order
@@ -53,6 +79,7 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
   Diagnostics d = diagnose(rhs, tau, y, s.mode_indices);
   if (!from) {
     r.series.push_back(d);
+    r.milestones.update(d);
     take_snapshots(y[L.clock()]);
   }
   // tau at which the run ends, if the end is given in tau or time (exact landing). The
@@ -82,7 +109,8 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
       }
       tau += stepper.step(rhs, tau, y, tau_end - tau);
       ++step;
-      // Every step: finite and positive (cheap); full diagnostics only for recorded rows.
+      // Every step: finite and positive, then the diagnostics (the milestones follow every
+      // step; ~3% of a step's time at 50^2); recorded rows every series_every steps.
       bool finite = true, positive = true;
       for (std::size_t k = 0; k < L.n; ++k) {
         const double nu = y[L.nu() + k], th = y[L.theta() + k];
@@ -98,15 +126,11 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
             !finite ? "failed: non-finite state" : "failed: non-positive density or temperature";
         break;
       }
-      d.tau = tau;
-      d.collisions = collisions;
-      d.time = rhs.frame().time(tau);
+      d = diagnose(rhs, tau, y, s.mode_indices);
+      r.milestones.update(d);
       const bool done = progress_of(d) >= 1.0 - 1e-14;
       const bool report = hooks.progress && hooks.progress_due && hooks.progress_due();
-      if (record || done || report) {
-        d = diagnose(rhs, tau, y, s.mode_indices);
-        if (record || done) r.series.push_back(d);
-      }
+      if (record || done) r.series.push_back(d);
       take_snapshots(collisions);
       if (report) hooks.progress(d, progress_of(d));
     }

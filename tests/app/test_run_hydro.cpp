@@ -59,6 +59,32 @@ TEST_CASE("prl2004-hd with ssp_rk54: the same, at 1.2 dt_FE per step", "[stabili
   check_paper_run("ssp_rk54");
 }
 
+TEST_CASE("hydro milestones follow every step, whatever output.series_every", "[unit]") {
+  // The paper's gas on 16 x 16 cells to 1500 collisions per particle (clusters form, peak,
+  // and E leaves the Haff law): the summary's milestones and extremes are tracked at every
+  // step, so recording every step or every 50th gives the same numbers, to the last digit.
+  nlohmann::json milestones[2], extremes[2];
+  int q = 0;
+  for (const char* every : {"1", "50"}) {
+    const fs::path out = fs::temp_directory_path() / (std::string("viscogas-test-every-") + every);
+    fs::remove_all(out);
+    const auto c = cases::load_case(
+        "prl2004-hd", {"hydro.nx=16", "hydro.ny=16", "hydro.end.value=1500.0",
+                       std::string("output.series_every=") + every, "output.snapshots=[]"});
+    app::run_case(c, {out, false, true, "test"});
+    std::ifstream in(out / "summary.json");
+    const auto j = nlohmann::json::parse(in);
+    milestones[q] = j["milestones_collisions"];
+    extremes[q++] = j["extremes_over_run"];
+    fs::remove_all(out);
+  }
+  INFO(milestones[0].dump(2) << "\n" << milestones[1].dump(2));
+  CHECK(milestones[0]["clusters_form"].is_number());
+  CHECK(milestones[0]["hcs_energy_deviates_10pc"].is_number());
+  CHECK(milestones[0] == milestones[1]);
+  CHECK(extremes[0] == extremes[1]);
+}
+
 TEST_CASE("prl2004-hd with arkode_imex: runs end to end and reports its Newton and KLU work",
           "[stability]") {
   // The paper's case with the IMEX stepper, to 200 collisions per particle (clusters are

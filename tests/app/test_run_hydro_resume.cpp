@@ -87,6 +87,14 @@ TEST_CASE("hydro run continued from its checkpoint repeats the uninterrupted run
     CHECK(p.rest.steps == p.whole.steps);
     CHECK(p.rest.rhs_evaluations == p.whole.rhs_evaluations);
     CHECK(p.rest.restarts == p.whole.restarts);
+    // The milestones, tracked at every step, carried across the checkpoint (NaN: never).
+    const auto &ma = p.whole.milestones, &mb = p.rest.milestones;
+    for (auto field : {&hydro::Milestones::hcs_1pc, &hydro::Milestones::hcs_10pc,
+                       &hydro::Milestones::clusters_form, &hydro::Milestones::variance_peak,
+                       &hydro::Milestones::variance_peak_at, &hydro::Milestones::clusters_dissolved,
+                       &hydro::Milestones::nu_min, &hydro::Milestones::theta_min})
+      CHECK((ma.*field == mb.*field || (std::isnan(ma.*field) && std::isnan(mb.*field))));
+    CHECK(std::isfinite(ma.clusters_form));  // the part before the checkpoint saw it
     REQUIRE(p.rest.series.size() == p.whole.series.size());
     for (std::size_t i = 0; i < p.whole.series.size(); ++i) {
       const auto &a = p.whole.series[i], &b = p.rest.series[i];

@@ -3,6 +3,7 @@
 // snapshots at requested collision counts, reports progress, honours a stop request, hands
 // out checkpoints and continues from one.
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -27,9 +28,24 @@ struct Snapshot {
   CentredFields fields;
 };
 
+// What the run summary reports of the whole run, tracked at every step (not only at the
+// recorded rows, whose spacing is output.series_every steps): collisions per particle at
+// which E/E_HCS first leaves its initial value by 1% and 10%, the density variance first
+// exceeds 10x its initial value and 1e-3 (clusters form), peaks, and stays below 10% of its
+// peak from there to the end (clusters dissolved); the extremes of nu and Theta. NaN: never.
+struct Milestones {
+  double energy0 = NAN, variance0 = NAN;  // at the start
+  double hcs_1pc = NAN, hcs_10pc = NAN, clusters_form = NAN;
+  double variance_peak = 0.0, variance_peak_at = NAN;
+  double clusters_dissolved = NAN;  // the first step below 10% of the peak after the last above
+  double nu_min = INFINITY, nu_max = 0.0, theta_min = INFINITY;
+  void update(const Diagnostics& d);
+};
+
 struct RunResult {
   std::vector<Diagnostics> series;
   std::vector<Snapshot> snapshots;
+  Milestones milestones;
   std::string status = "completed";  // or "interrupted", "failed: ..."
   long steps = 0, rhs_evaluations = 0, restarts = 0, failed_steps = 0;
   std::vector<std::pair<std::string, long>> stepper_counters;  // TimeStepper::counters()
@@ -46,6 +62,7 @@ struct RunCheckpoint {
   std::vector<double> y;
   std::vector<Diagnostics> series;
   std::vector<Snapshot> snapshots;
+  Milestones milestones;
   StepperCheckpoint stepper;
   long rhs_evaluations = 0;
   double wall_seconds = 0;  // of the run so far
