@@ -42,6 +42,18 @@ std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&ma
   return i;
 }
 
+void save_checkpoint(const io::OutputDir& od, const char (&magic)[8], const std::string& case_text,
+                     const std::function<void(std::ostream&)>& body) {
+  {
+    std::ofstream o(od.partial("checkpoint.bin"), std::ios::binary);
+    o.write(magic, 8);
+    io::put_string(o, case_text);
+    body(o);
+    if (!o) throw io::OutputError("cannot write " + od.partial("checkpoint.bin").string());
+  }
+  od.commit("checkpoint.bin");
+}
+
 std::filesystem::path run_case(const cases::CaseDocument& c, const RunOptions& opts) {
   const auto module = c.get_string("module");
   if (!opts.resume_dir.empty() && module == "linear")

@@ -31,20 +31,30 @@ using io::get, io::get_vec, io::get_string, io::put, io::put_vec, io::put_string
 
 constexpr char kMagic[8] = {'V', 'G', 'H', 'D', 'C', 'K', 'P', '2'};
 
+// The scalar fields of a time-series row, in checkpoint order: one list for both directions.
+constexpr double hydro::Diagnostics::*kRowFields[] = {&hydro::Diagnostics::tau,
+                                                      &hydro::Diagnostics::collisions,
+                                                      &hydro::Diagnostics::time,
+                                                      &hydro::Diagnostics::t_h_ratio,
+                                                      &hydro::Diagnostics::energy_hcs,
+                                                      &hydro::Diagnostics::mass,
+                                                      &hydro::Diagnostics::momentum_x,
+                                                      &hydro::Diagnostics::momentum_y,
+                                                      &hydro::Diagnostics::nu_min,
+                                                      &hydro::Diagnostics::nu_max,
+                                                      &hydro::Diagnostics::theta_min,
+                                                      &hydro::Diagnostics::theta_max,
+                                                      &hydro::Diagnostics::density_variance,
+                                                      &hydro::Diagnostics::mean_theta};
+
 void put_diagnostics(std::ostream& o, const hydro::Diagnostics& d) {
-  for (double v :
-       {d.tau, d.collisions, d.time, d.t_h_ratio, d.energy_hcs, d.mass, d.momentum_x, d.momentum_y,
-        d.nu_min, d.nu_max, d.theta_min, d.theta_max, d.density_variance, d.mean_theta})
-    put(o, v);
+  for (auto field : kRowFields) put(o, d.*field);
   put(o, d.finite);
   put_vec(o, d.modes);
 }
 
 void get_diagnostics(std::istream& i, hydro::Diagnostics& d) {
-  for (double* v : {&d.tau, &d.collisions, &d.time, &d.t_h_ratio, &d.energy_hcs, &d.mass,
-                    &d.momentum_x, &d.momentum_y, &d.nu_min, &d.nu_max, &d.theta_min, &d.theta_max,
-                    &d.density_variance, &d.mean_theta})
-    get(i, *v);
+  for (auto field : kRowFields) get(i, d.*field);
   get(i, d.finite);
   get_vec(i, d.modes);
 }
@@ -53,10 +63,7 @@ void get_diagnostics(std::istream& i, hydro::Diagnostics& d) {
 
 void write_hydro_checkpoint(const io::OutputDir& od, const std::string& case_text,
                             const hydro::RunCheckpoint& k) {
-  {
-    std::ofstream o(od.partial("checkpoint.bin"), std::ios::binary);
-    o.write(kMagic, 8);
-    put_string(o, case_text);
+  save_checkpoint(od, kMagic, case_text, [&](std::ostream& o) {
     put(o, k.tau), put(o, k.step), put(o, k.rhs_evaluations), put(o, k.wall_seconds);
     put_vec(o, k.y);
     put(o, k.milestones);
@@ -72,9 +79,7 @@ void write_hydro_checkpoint(const io::OutputDir& od, const std::string& case_tex
       put_vec(o, sn.fields.nu), put_vec(o, sn.fields.theta), put_vec(o, sn.fields.wx),
           put_vec(o, sn.fields.wy);
     }
-    if (!o) throw io::OutputError("cannot write " + od.partial("checkpoint.bin").string());
-  }
-  od.commit("checkpoint.bin");
+  });
 }
 
 hydro::RunCheckpoint read_hydro_checkpoint(const std::filesystem::path& dir,

@@ -19,7 +19,7 @@
 namespace viscogas::app {
 namespace {
 
-using io::get, io::get_vec, io::put, io::put_vec, io::put_string;
+using io::get, io::get_vec, io::put, io::put_vec;
 
 struct Row {
   double collisions, time, energy, hcs_collisions, hcs_time, pressure, kurtosis, px, py;
@@ -82,10 +82,7 @@ constexpr char kMagic[8] = {'V', 'G', 'M', 'D', 'C', 'K', 'P', '3'};
 
 void write_checkpoint(const io::OutputDir& od, const std::string& case_text,
                       const md::EngineState& e, const RunnerState& r) {
-  {
-    std::ofstream o(od.partial("checkpoint.bin"), std::ios::binary);
-    o.write(kMagic, 8);
-    put_string(o, case_text);
+  save_checkpoint(od, kMagic, case_text, [&](std::ostream& o) {
     put_vec(o, e.disks);
     put_vec(o, e.counts);
     put(o, e.scale);
@@ -107,9 +104,7 @@ void write_checkpoint(const io::OutputDir& od, const std::string& case_text,
       put_vec(o, s.x), put_vec(o, s.y), put_vec(o, s.vx), put_vec(o, s.vy);
       put_vec(o, s.nu), put_vec(o, s.wx), put_vec(o, s.wy), put_vec(o, s.theta);
     }
-    if (!o) throw io::OutputError("cannot write " + od.partial("checkpoint.bin").string());
-  }
-  od.commit("checkpoint.bin");
+  });
 }
 
 void read_checkpoint(const std::filesystem::path& file, const std::string& case_text,

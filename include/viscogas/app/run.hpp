@@ -2,6 +2,7 @@
 // Running a validated case: dispatch on `module`, provenance, output files.
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <viscogas/cases/case.hpp>
@@ -34,6 +35,10 @@ void write_provenance(io::Hdf5File& h5, const cases::CaseDocument& c, const RunO
 // with the resolved case case_text. CaseError if not, or if there is no such file.
 std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&magic)[8],
                               const std::string& kind, const std::string& case_text);
+// Its counterpart: writes DIR/checkpoint.bin atomically (the partial file renamed when
+// whole), the header that open_checkpoint checks, then what `body` writes.
+void save_checkpoint(const io::OutputDir& od, const char (&magic)[8], const std::string& case_text,
+                     const std::function<void(std::ostream&)>& body);
 
 // Runs the case; returns the output directory.
 std::filesystem::path run_case(const cases::CaseDocument& c, const RunOptions& opts);
