@@ -1,4 +1,9 @@
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
 #include <cstring>
+#include <iterator>
 #include <viscogas/app/run.hpp>
 #include <viscogas/io/binary.hpp>
 #include <viscogas/io/output_dir.hpp>
@@ -27,13 +32,16 @@ void write_provenance(io::Hdf5File& h5, const cases::CaseDocument& c, const RunO
 }
 
 std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&magic)[8],
-                              const std::string& kind, const std::string& case_text) {
+                              const std::string& kind, const std::string& case_text,
+                              const char* older, bool* is_older) {
   std::ifstream i(file, std::ios::binary);
   if (!i) throw cases::CaseError({{file.string(), "", "no checkpoint to resume from"}});
   char word[8];
   i.read(word, 8);
-  if (!i || std::memcmp(word, magic, 8) != 0)
+  const bool old_format = i && older && std::memcmp(word, older, 8) == 0;
+  if (!i || (std::memcmp(word, magic, 8) != 0 && !old_format))
     throw cases::CaseError({{file.string(), "", "not a viscogas " + kind + " checkpoint"}});
+  if (is_older) *is_older = old_format;
   if (io::get_string(i) != case_text)
     throw cases::CaseError(
         {{file.string(), "",
@@ -54,6 +62,36 @@ void save_checkpoint(const io::OutputDir& od, const char (&magic)[8], const std:
   od.commit("checkpoint.bin");
 }
 
+std::vector<double> snapshots_not_reached(const cases::CaseDocument& c, std::size_t taken,
+                                          const std::string& status, double final_collisions,
+                                          const RunOptions& opts) {
+  const auto asked = c.get_float_array("output.snapshots");
+  std::vector<double> missed(
+      asked.begin() + static_cast<std::ptrdiff_t>(std::min(taken, asked.size())), asked.end());
+  if (!missed.empty() && status == "completed" && !opts.quiet)
+    fmt::print(stderr,
+               "warning: {} {}: the run ended at C = {:.6g} collisions per particle, before the "
+               "snapshot{} at C = {} (output.snapshots); not taken\n",
+               c.get_string("module"), c.name(), final_collisions, missed.size() > 1 ? "s" : "",
+               fmt::join(missed, ", "));
+  return missed;
+}
+
+namespace {
+
+// Whether DIR holds a completed run of the resolved case c: its case.toml is c's, and its
+// summary.json (written last) says "completed".
+bool run_completed(const std::filesystem::path& dir, const cases::CaseDocument& c) {
+  std::ifstream summary(dir / "summary.json"), case_file(dir / "case.toml");
+  if (!summary || !case_file) return false;
+  const std::string case_text{std::istreambuf_iterator<char>(case_file), {}};
+  if (case_text != c.to_toml()) return false;
+  const auto j = nlohmann::json::parse(summary, nullptr, /*allow_exceptions=*/false);
+  return j.is_object() && j.value("status", "") == "completed";
+}
+
+}  // namespace
+
 std::filesystem::path run_case(const cases::CaseDocument& c, const RunOptions& opts) {
   const auto module = c.get_string("module");
   if (!opts.resume_dir.empty() && module == "linear")
@@ -64,6 +102,14 @@ std::filesystem::path run_case(const cases::CaseDocument& c, const RunOptions& o
       !opts.resume_dir.empty()
           ? opts.resume_dir
           : (opts.out_dir.empty() ? std::filesystem::path("out") / c.name() : opts.out_dir);
+  if (!opts.resume_dir.empty() && run_completed(out, c)) {
+    if (!opts.quiet)
+      fmt::print(stderr,
+                 "{}: this run of {} has completed (summary.json); nothing to resume, no file "
+                 "changed. To run it again, leave out --resume (and pass --force).\n",
+                 out.string(), c.name());
+    return out;
+  }
   const io::OutputDir dir =
       opts.resume_dir.empty() ? io::OutputDir(out, opts.force) : io::OutputDir::existing(out);
   if (opts.resume_dir.empty()) dir.write_text("case.toml", c.to_toml());

@@ -307,6 +307,8 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
   for (const auto& sn : r.snapshots)
     snaps.push_back({{"tau", sn.tau}, {"collisions", sn.collisions}});
   j["snapshots"] = snaps;
+  j["snapshots_not_reached"] =
+      snapshots_not_reached(c, r.snapshots.size(), r.status, f.collisions, opts);
 
   if (c.get_bool("output.hdf5")) {
     {

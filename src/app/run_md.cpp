@@ -76,9 +76,12 @@ struct RunnerState {
   std::vector<Row> rows;
   std::vector<SnapshotData> snapshots;
   double last_virial = 0, last_time = 0;
+  double wall_seconds = 0;  // the run's wall time up to this checkpoint, all its parts
 };
 
-constexpr char kMagic[8] = {'V', 'G', 'M', 'D', 'C', 'K', 'P', '3'};
+// Format 4 adds wall_seconds to format 3, which is still read (as 0 s before the resume).
+constexpr char kMagic[8] = {'V', 'G', 'M', 'D', 'C', 'K', 'P', '4'};
+constexpr char kMagicFormat3[8] = {'V', 'G', 'M', 'D', 'C', 'K', 'P', '3'};
 
 void write_checkpoint(const io::OutputDir& od, const std::string& case_text,
                       const md::EngineState& e, const RunnerState& r) {
@@ -91,6 +94,7 @@ void write_checkpoint(const io::OutputDir& od, const std::string& case_text,
     put(o, e.stats);
     put(o, r.last_virial);
     put(o, r.last_time);
+    put(o, r.wall_seconds);
     put<std::uint64_t>(o, r.rows.size());
     for (const auto& row : r.rows) {
       put(o, row.collisions), put(o, row.time), put(o, row.energy), put(o, row.hcs_collisions);
@@ -109,11 +113,14 @@ void write_checkpoint(const io::OutputDir& od, const std::string& case_text,
 
 void read_checkpoint(const std::filesystem::path& file, const std::string& case_text,
                      md::EngineState& e, RunnerState& r) {
-  std::ifstream i = open_checkpoint(file, kMagic, "md", case_text);
+  bool format3 = false;
+  std::ifstream i = open_checkpoint(file, kMagic, "md", case_text, kMagicFormat3, &format3);
   get_vec(i, e.disks);
   get_vec(i, e.counts);
   get(i, e.scale), get(i, e.time_before), get(i, e.energy_ref), get(i, e.stats);
   get(i, r.last_virial), get(i, r.last_time);
+  r.wall_seconds = 0;
+  if (!format3) get(i, r.wall_seconds);
   std::uint64_t n = 0;
   get(i, n);
   r.rows.resize(n);
@@ -174,6 +181,15 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
                           static_cast<std::uint64_t>(c.get_int("seed"))));
   }
   auto& e = *engine;
+  // Wall time: of the earlier parts (from the checkpoint) and of this one.
+  const double wall_before = rs.wall_seconds;
+  auto wall_this_part = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  };
+  auto checkpoint = [&] {
+    rs.wall_seconds = wall_before + wall_this_part();
+    write_checkpoint(od, case_text, e.state(), rs);
+  };
   auto record = [&] {
     const std::vector<md::Disk> disks = e.disks();  // id order, all at the current time
     Row row{};
@@ -272,7 +288,7 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
     record();
     if (stop == md::RunStop::kTime) break;  // at t_end exactly
     if (e.collisions_per_particle() >= next_ckpt) {
-      write_checkpoint(od, case_text, e.state(), rs);
+      checkpoint();
       next_ckpt += ckpt_interval;
     }
     if (reporter.due()) {
@@ -287,9 +303,8 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
     }
   }
   reporter.finish();
-  if (status == "interrupted") write_checkpoint(od, case_text, e.state(), rs);
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (status == "interrupted") checkpoint();
+  const double wall = wall_this_part();
 
   // --- outputs ---
   const auto& st = e.stats();
@@ -308,7 +323,14 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
                  {"cell_crossings", st.cell_crossings},
                  {"stale_predictions", st.invalid_events},
                  {"rescalings", st.rescalings}};
-  j["wall_time_s"] = wall;
+  nlohmann::json snaps = nlohmann::json::array();
+  for (const auto& sn : rs.snapshots)
+    snaps.push_back({{"collisions", sn.collisions}, {"time", sn.time}});
+  j["snapshots"] = snaps;
+  j["snapshots_not_reached"] =
+      snapshots_not_reached(c, rs.snapshots.size(), status, e.collisions_per_particle(), opts);
+  j["wall_time_s"] = wall_before + wall;  // all parts of a resumed run
+  j["wall_time_this_session_s"] = wall;
   j["collisions_per_second_this_session"] = (st.collisions - coll0) / wall;
   e.synchronise();
   j["min_separation_over_sigma"] = e.min_separation();

@@ -1,8 +1,10 @@
 // viscogas command line: list | show | check | run | bench | keys | version.
 // Exit status: 0 success, 1 failure during a run, 2 bad input (case, options, output dir).
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 #include <viscogas/app/bench.hpp>
 #include <viscogas/app/interrupt.hpp>
@@ -154,8 +156,13 @@ int main(int argc, char** argv) {
       viscogas::app::install_interrupt_handlers();
       viscogas::app::RunOptions opts{out_dir, force, quiet, command_line, resume};
       const auto out = viscogas::app::run_case(c, opts);
-      if (!quiet)
-        fmt::print(stderr, "results in {}/ (summary.json, results.h5, case.toml)\n", out.string());
+      if (!quiet) {  // the files the run left there, in a fixed order
+        std::vector<std::string> files;
+        for (const char* f : {"summary.json", "results.h5", "fields.xdmf", "case.toml",
+                              "checkpoint.bin"})
+          if (std::filesystem::exists(out / f)) files.emplace_back(f);
+        fmt::print(stderr, "results in {}/ ({})\n", out.string(), fmt::join(files, ", "));
+      }
     }
   } catch (const CaseError& e) {
     return report(e);

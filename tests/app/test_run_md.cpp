@@ -57,6 +57,15 @@ TEST_CASE("md run resumed from a checkpoint reproduces the uninterrupted run exa
   const auto ja = nlohmann::json::parse(ia), jb = nlohmann::json::parse(ib);
   CHECK(ja["final"] == jb["final"]);
   CHECK(ja["status"] == "completed");
+  // The resumed run's wall time counts a's up to the checkpoint too.
+  CHECK(ja["wall_time_s"] == ja["wall_time_this_session_s"]);
+  CHECK(jb["wall_time_s"].get<double>() > jb["wall_time_this_session_s"].get<double>());
+  // Resuming a completed run does nothing: no file is rewritten.
+  const auto written = fs::last_write_time(a / "summary.json");
+  app::RunOptions resume_a{{}, false, true, "test"};
+  resume_a.resume_dir = a;
+  CHECK(app::run_case(c, resume_a) == a);
+  CHECK(fs::last_write_time(a / "summary.json") == written);
   // A different case cannot resume this checkpoint.
   const auto other = cases::load_case(
       "md-quick", {"gas.N=1000", "md.end.value=301.0", "md.checkpoint_interval=200.0",

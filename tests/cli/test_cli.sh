@@ -39,6 +39,8 @@ expect 2 "" -- "$bin" frobnicate
 [ -e "$tmp/r" ] && { echo "FAIL: a rejected case created its output directory"; fail=1; }
 expect 0 "results in" -- "$bin" run linear-shear --set linear.samples=11 --set linear.tau_end=10.0 --out "$tmp/r"
 expect 2 "exists and is not empty; pass --force" -- "$bin" run linear-shear --out "$tmp/r"
+# The closing line names the files the run wrote, and only those.
+expect 0 "results in $tmp/nh/ (summary.json, case.toml)" -- "$bin" run linear-shear --set output.hdf5=false --set linear.samples=11 --set linear.tau_end=10.0 --out "$tmp/nh"
 expect 0 "" -- "$bin" run linear-shear --quiet --force --set linear.samples=11 --set linear.tau_end=10.0 --out "$tmp/r"
 expect 2 "--resume is for md and hydro runs" -- "$bin" run linear-shear --resume "$tmp/r"
 expect 2 "no checkpoint to resume from" -- "$bin" run md-elastic --resume "$tmp/r"
@@ -62,7 +64,14 @@ expect 0 "resuming at C =" -- "$bin" run prl2004-hd $h --resume "$tmp/h"
 also "completed after"
 grep -q '"status": "completed"' "$tmp/h/summary.json" || { echo "FAIL: resumed hydro run not completed"; fail=1; }
 grep -q '"exact": true' "$tmp/h/summary.json" || { echo "FAIL: summary.json lacks resumed.exact"; fail=1; }
+# A run that ends before some of output.snapshots completes, warns, and lists them.
+expect 0 "the run ended at C = 20 collisions per particle, before the snapshots at C = 200, 800, 2000 (output.snapshots); not taken" -- "$bin" run md-quick --set gas.N=1000 --set md.end.value=20.0 --out "$tmp/m2"
+grep -q '"snapshots_not_reached": \[' "$tmp/m2/summary.json" || { echo "FAIL: md summary.json lacks snapshots_not_reached"; fail=1; }
+expect 0 "before the snapshots at C = 200, 800, 7500, 20000, 70000" -- "$bin" run prl2004-hd $h --set hydro.end.value=30 --out "$tmp/h2"
 expect 0 "" -- "$bin" run md-quick --quiet --set gas.N=1000 --set md.end.value=20.0 --set md.checkpoint_interval=10.0 --out "$tmp/m"
+cp "$tmp/m/summary.json" "$tmp/m.summary"
+expect 0 "has completed (summary.json); nothing to resume" -- "$bin" run md-quick --set gas.N=1000 --set md.end.value=20.0 --set md.checkpoint_interval=10.0 --resume "$tmp/m"
+cmp -s "$tmp/m/summary.json" "$tmp/m.summary" || { echo "FAIL: resuming a completed run rewrote its summary.json"; fail=1; }
 expect 0 "from the checkpoint in $tmp/m at C = 20 collisions per particle" -- "$bin" bench md --quick --checkpoint "$tmp/m"
 expect 0 "best, median, worst (2 runs)" -- "$bin" bench md --quick --repeat 2 --checkpoint "$tmp/m"
 also "engine CPU seconds: "

@@ -33,12 +33,23 @@ void write_provenance(io::Hdf5File& h5, const cases::CaseDocument& c, const RunO
 // Opens a checkpoint file of an md or hydro run for reading, past its header: its magic
 // word must be `magic` (else "not a viscogas <kind> checkpoint"), and it must have been made
 // with the resolved case case_text. CaseError if not, or if there is no such file.
+// `older`: the magic word of the previous format, which the caller still reads (nullptr:
+// none); *is_older then says whether the file has it.
 std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&magic)[8],
-                              const std::string& kind, const std::string& case_text);
+                              const std::string& kind, const std::string& case_text,
+                              const char* older = nullptr, bool* is_older = nullptr);
 // Its counterpart: writes DIR/checkpoint.bin atomically (the partial file renamed when
 // whole), the header that open_checkpoint checks, then what `body` writes.
 void save_checkpoint(const io::OutputDir& od, const char (&magic)[8], const std::string& case_text,
                      const std::function<void(std::ostream&)>& body);
+
+// The collision counts of output.snapshots after the first `taken`: the snapshots the run
+// did not reach. For a completed run (status "completed") that is not empty, a warning on
+// stderr names them (a run whose end was shortened with --set, say: not an error); md and
+// hydro list them in summary.json as "snapshots_not_reached".
+std::vector<double> snapshots_not_reached(const cases::CaseDocument& c, std::size_t taken,
+                                          const std::string& status, double final_collisions,
+                                          const RunOptions& opts);
 
 // Runs the case; returns the output directory.
 std::filesystem::path run_case(const cases::CaseDocument& c, const RunOptions& opts);
