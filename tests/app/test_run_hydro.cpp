@@ -1,12 +1,14 @@
 // End to end: the paper's hydro run (prl2004-hd, 50x50 cells to 70 000 collisions per
 // particle) stays numerically sound, and clusters form and dissolve (issue 3), with ssp_rk3
-// and with ssp_rk54: 60-90 s each. And the same case with the IMEX stepper, briefly.
+// and with ssp_rk54: 60-90 s each. And the same case with the IMEX stepper, briefly. The full
+// run with the other steppers is here too, hidden from the default run ("[long]").
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 #include <viscogas/app/run.hpp>
 
 namespace fs = std::filesystem;
@@ -15,10 +17,12 @@ using namespace viscogas;
 namespace {
 
 // The full paper run with one stepper: sound, and the clusters' story of the paper.
-void check_paper_run(const std::string& method) {
+// `more`: further overrides (the ARKODE steppers' tolerances).
+void check_paper_run(const std::string& method, std::vector<std::string> more = {}) {
   const fs::path out = fs::temp_directory_path() / ("viscogas-test-prl2004-hd-" + method);
   fs::remove_all(out);
-  const auto c = cases::load_case("prl2004-hd", {"hydro.integrator=\"" + method + "\""});
+  more.push_back("hydro.integrator=\"" + method + "\"");
+  const auto c = cases::load_case("prl2004-hd", more);
   app::run_case(c, {out, false, true, "test"});
   for (const auto& f : {"summary.json", "results.h5", "fields.xdmf", "case.toml"})
     CHECK(fs::exists(out / f));
@@ -57,6 +61,23 @@ TEST_CASE("prl2004-hd with ssp_rk54: the same, at 1.2 dt_FE per step", "[stabili
   // stencils' it blew up at ~750 collisions per particle (docs/hydro.md). A separate test
   // case, so that CTest runs it beside the ssp_rk3 one.
   check_paper_run("ssp_rk54");
+}
+
+// The other steppers on the full paper run take 4-10 min each, too long for the default
+// suite: hidden ([.]), so neither CTest nor a bare run of the test binary runs them. Run
+// them with `build/tests/viscogas_tests "[long]"` (docs/architecture.md, "Tests").
+TEST_CASE("prl2004-hd with tvd_ms4: the same, with the four-step SSP multistep method",
+          "[.][long]") {
+  check_paper_run("tvd_ms4");
+}
+
+TEST_CASE("prl2004-hd with arkode_imex: the same, with the diffusive terms implicit", "[.][long]") {
+  check_paper_run("arkode_imex", {"hydro.rtol=1e-3", "hydro.atol=1e-5"});  // docs/hydro.md
+}
+
+TEST_CASE("prl2004-hd with arkode_erk: the same, with ARKODE's adaptive explicit steps",
+          "[.][long]") {
+  check_paper_run("arkode_erk", {"hydro.rtol=1e-3", "hydro.atol=1e-5"});
 }
 
 TEST_CASE("hydro milestones follow every step, whatever output.series_every", "[unit]") {
