@@ -20,18 +20,21 @@ double Progress::seconds_since_report() const {
 
 void Progress::report(const std::string& text, double fraction) {
   if (!on_) return;
-  const double since = seconds_since_report();
-  // Rate of progress, smoothed over the last few reports (runs slow down as the gas
-  // clusters, so the rate since the start would promise too little time left).
-  const double rate = since > 0 ? (fraction - last_fraction_) / since : 0.0;
-  rate_ = rate_ > 0 ? 0.7 * rate_ + 0.3 * rate : rate;
-  const double left = rate_ > 0 ? (1.0 - fraction) / rate_ : INFINITY;
+  const double left = time_left(fraction, seconds_since_report());
   fmt::print(stderr, "{}{} ({:.1f}%, about {} left){}", tty_ ? "\r" : "", text, 100 * fraction,
              duration_text(left), tty_ ? "   " : "\n");
   std::fflush(stderr);
   printed_ = true;
   last_ = clock::now();
+}
+
+double Progress::time_left(double fraction, double seconds) {
+  // Rate of progress, smoothed over the last few reports (runs slow down as the gas
+  // clusters, so the rate since the start would promise too little time left).
+  const double rate = seconds > 0 ? (fraction - last_fraction_) / seconds : 0.0;
+  rate_ = rate_ > 0 ? 0.7 * rate_ + 0.3 * rate : rate;
   last_fraction_ = fraction;
+  return rate_ > 0 ? (1.0 - fraction) / rate_ : INFINITY;
 }
 
 void Progress::finish() {

@@ -212,6 +212,7 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
     // Asked after every step, so the diagnostics are computed only for the reports that are
     // printed (a line a second on a terminal, a line a minute in a log).
     hooks.progress_due = [&] { return progress.due(); };
+    hooks.progress_start = [&](double fraction) { progress.start_at(fraction); };
     hooks.progress = [&](const hydro::Diagnostics& d, double fraction) {
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

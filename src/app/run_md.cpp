@@ -269,6 +269,7 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
   auto progress = [&] {
     return by_collisions ? e.collisions_per_particle() / end : e.physical_time() / end;
   };
+  reporter.start_at(std::min(1.0, progress()));  // a resumed run's earlier parts
   while (progress() < 1.0) {
     if (stop_requested()) {
       status = "interrupted";

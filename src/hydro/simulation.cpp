@@ -95,6 +95,7 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
     }
     tau_end = hi;
   }
+  if (hooks.progress_start) hooks.progress_start(progress_of(d));
   try {
     while (progress_of(d) < 1.0 - 1e-14) {
       if (hooks.should_stop && hooks.should_stop()) {

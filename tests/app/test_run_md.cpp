@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <viscogas/app/progress.hpp>
 #include <viscogas/app/run.hpp>
 
 namespace fs = std::filesystem;
@@ -116,4 +117,20 @@ TEST_CASE("md coarse-grained fields: density averages to 1, flow plus thermal en
   // 100 disks per cell: the flow part of thermal noise is ~1/100 of E in an uncorrelated gas.
   CHECK(flow.front() / E.front() < 0.05);
   fs::remove_all(a);
+}
+
+TEST_CASE("progress reports: the time left of a resumed run counts only its own progress",
+          "[unit]") {
+  // A run resumed at half way that reached 60% 10 s later has 40 s left (0.4 at 0.01/s);
+  // counted from 0 it would seem to have made 0.6 in 10 s and to have 6.7 s left.
+  app::Progress resumed(true);
+  resumed.start_at(0.5);
+  CHECK(resumed.time_left(0.6, 10.0) == Approx(40.0));
+  app::Progress fresh(true);
+  CHECK(fresh.time_left(0.1, 10.0) == Approx(90.0));
+  // Later reports smooth the rate: 0.7 of the old one and 0.3 of the last interval's.
+  CHECK(fresh.time_left(0.2, 20.0) == Approx(0.8 / (0.7 * 0.01 + 0.3 * 0.005)));
+  CHECK(app::duration_text(40.0) == "40s");
+  CHECK(app::duration_text(187.0) == "3m07s");
+  CHECK(app::duration_text(8100.0) == "2h15m");
 }

@@ -17,6 +17,13 @@ class Progress {
   // Prints a report; `fraction` in [0, 1] is how much of the run is done, for the time left
   // (estimated from the progress made since the previous report).
   void report(const std::string& text, double fraction);
+  // The fraction done when the run (this part of it) started: more than 0 for a run that
+  // continues a checkpoint, whose first time left would otherwise count the earlier parts'
+  // progress as made in its first interval.
+  void start_at(double fraction) { last_fraction_ = fraction; }
+  // The time left that a report at `fraction`, `seconds` after the previous one (or the
+  // start), gives; it updates the smoothed rate as report() does (report() calls it).
+  double time_left(double fraction, double seconds);
   // Ends the terminal line, if one was being rewritten.
   void finish();
 

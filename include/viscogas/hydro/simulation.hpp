@@ -76,8 +76,11 @@ struct RunHooks {
   std::function<void(const RunCheckpoint&)> checkpoint;
   // Progress reports: progress_due is asked after every step (it must be cheap); when it says
   // yes, the full diagnostics of the current state go to progress. Both or neither.
+  // progress_start, if given, is told once, before the first step, how much of the run is
+  // done already (more than 0 when it continues a checkpoint).
   std::function<bool()> progress_due;
   std::function<void(const Diagnostics&, double fraction)> progress;
+  std::function<void(double fraction)> progress_start;
 };
 
 // Runs from the initial state y, or, with `from`, continues that checkpoint (y unused; the
