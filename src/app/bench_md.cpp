@@ -106,14 +106,19 @@ struct Config {
   std::function<MdSample()> sample;  // builds a fresh engine and measures it
 };
 
-// Measures every configuration `repeat` times, in turns, and prints one row each, then the
-// memory latency after them.
-void measure_all(const std::vector<Config>& configs, int repeat) {
+// Measures every configuration `repeat` times, in turns, and prints one row each (with its
+// label, if given), then the memory latency after them. Returns the median rates.
+std::vector<double> measure_all(const std::vector<Config>& configs, int repeat,
+                                const std::vector<std::string>& labels = {}) {
+  const auto label = [&](std::size_t c) {
+    return labels.empty() ? std::string() : fmt::format(" {:>28}", labels[c]);
+  };
+  const std::string label_head = labels.empty() ? "" : fmt::format(" {:>28}", "layout");
   if (repeat == 1) {
-    fmt::print("{:>8} {:>14} {:>16} {:>18} {:>16} {:>18}\n", "N", "model", "collisions/s",
-               "bytes/particle", "stale per coll.", "crossings/coll.");
+    fmt::print("{:>8} {:>14}{} {:>16} {:>18} {:>16} {:>18}\n", "N", "model", label_head,
+               "collisions/s", "bytes/particle", "stale per coll.", "crossings/coll.");
   } else {
-    fmt::print("{:>8} {:>14} {:>34} {:>16} {:>16} {:>16}\n", "N", "model",
+    fmt::print("{:>8} {:>14}{} {:>34} {:>16} {:>16} {:>16}\n", "N", "model", label_head,
                fmt::format("collisions/s best, median, worst ({} runs)", repeat), "bytes/particle",
                "stale per coll.", "crossings/coll.");
   }
@@ -125,17 +130,19 @@ void measure_all(const std::vector<Config>& configs, int repeat) {
                  memory_latency());
     for (std::size_t c = 0; c < configs.size(); ++c) got[c].push_back(configs[c].sample());
   }
+  std::vector<double> medians;
   for (std::size_t c = 0; c < configs.size(); ++c) {
     auto& s = got[c];
     std::sort(s.begin(), s.end(),
               [](const MdSample& a, const MdSample& b) { return a.rate > b.rate; });
     const auto& m = s[s.size() / 2];
+    medians.push_back(m.rate);
     const std::string rate =
         repeat == 1 ? fmt::format("{:>16.3e}", s[0].rate)
                     : fmt::format("{:>34}", fmt::format("{:.3e}  {:.3e}  {:.3e}", s.front().rate,
                                                         m.rate, s.back().rate));
-    fmt::print("{:>8} {:>14} {} {:>{}.0f} {:>16.3f} {:>{}.2f}\n", configs[c].n, configs[c].model,
-               rate, m.bytes_per_particle, repeat == 1 ? 18 : 16, m.stale, m.crossings,
+    fmt::print("{:>8} {:>14}{} {} {:>{}.0f} {:>16.3f} {:>{}.2f}\n", configs[c].n, configs[c].model,
+               label(c), rate, m.bytes_per_particle, repeat == 1 ? 18 : 16, m.stale, m.crossings,
                repeat == 1 ? 18 : 16);
   }
   fmt::print("memory after: {}\n", memory_latency());
@@ -144,9 +151,110 @@ void measure_all(const std::vector<Config>& configs, int repeat) {
     for (const auto& m : s) cpu += m.cpu;
   fmt::print("engine CPU seconds: {:.3f} (the {} measurements above, without setup and probes)\n",
              cpu, configs.size() * static_cast<std::size_t>(repeat));
+  return medians;
+}
+
+// The same work as measure(), `chunks` x 10 collisions per particle, done by `parts`:
+// separate engines (boxes) of equal size stepped in turns, `visit` collisions each per turn,
+// each resynchronised every 10 of its own collisions per particle.
+MdSample measure_split(std::vector<md::Engine>& parts, std::uint64_t visit, int chunks) {
+  using clock = std::chrono::steady_clock;
+  std::size_t n = 0;
+  std::uint64_t c0 = 0, s0 = 0, x0 = 0;
+  for (const auto& e : parts) {
+    n += e.size();
+    c0 += e.stats().collisions;
+    s0 += e.stats().invalid_events;
+    x0 += e.stats().cell_crossings;
+  }
+  const std::uint64_t per_box = static_cast<std::uint64_t>(chunks) * 10 * parts.front().size() / 2;
+  const std::uint64_t resync_every = 10 * parts.front().size() / 2;
+  const double cpu0 = cpu_seconds();
+  const auto t0 = clock::now();
+  std::vector<std::uint64_t> box_done(parts.size(), 0);
+  while (box_done.front() < per_box) {
+    for (std::size_t b = 0; b < parts.size(); ++b) {
+      // One visit: `visit` collisions, through this box's own resyncs.
+      for (std::uint64_t left = std::min(visit, per_box - box_done[b]); left > 0;) {
+        const std::uint64_t k = std::min(left, resync_every - box_done[b] % resync_every);
+        parts[b].run(k);
+        box_done[b] += k;
+        left -= k;
+        if (box_done[b] % resync_every == 0) parts[b].resync();
+      }
+    }
+  }
+  const double secs = std::chrono::duration<double>(clock::now() - t0).count();
+  const double cpu = cpu_seconds() - cpu0;
+  std::uint64_t c = 0, s = 0, x = 0;
+  std::size_t bytes = 0;
+  for (const auto& e : parts) {
+    c += e.stats().collisions;
+    s += e.stats().invalid_events;
+    x += e.stats().cell_crossings;
+    bytes += e.memory_bytes();
+  }
+  const auto got = static_cast<double>(c - c0);
+  return {got / secs, static_cast<double>(bytes) / n, static_cast<double>(s - s0) / got,
+          static_cast<double>(x - x0) / got, cpu};
 }
 
 }  // namespace
+
+int bench_md_split(bool quick, int repeat, const std::vector<std::size_t>& sizes, int split,
+                   const std::vector<std::uint64_t>& visits) {
+  fmt::print("viscogas {} bench md --split {}: hard disks, one core\n", version(), split);
+  fmt::print("memory before: {}\n", memory_latency());
+  const int chunks = quick ? 2 : 10;
+  const physics::Gas gas;
+  const physics::ElasticModel elastic;
+  const physics::ViscoelasticModel visco(physics::ViscoelasticParams{});
+  fmt::print(
+      "homogeneous gas, phi = 0.2, after 10 collisions per particle melting the lattice;\n"
+      "N disks in one box, against {} boxes of N/{} disks each (the same data in all), stepped\n"
+      "in turns, K collisions per box per turn: the rate a sector engine of that sector size\n"
+      "would reach with no cost for its sectors' exchange or rollbacks (docs/md.md):\n",
+      split, split);
+  std::vector<Config> configs;
+  std::vector<std::string> layouts;
+  std::vector<std::size_t> one_box;  // for each configuration, the row of its one box
+  const auto& ns = sizes.empty() ? std::vector<std::size_t>{100000} : sizes;
+  for (const std::size_t n : ns) {
+    for (const physics::CollisionModel* m : {static_cast<const physics::CollisionModel*>(&elastic),
+                                             static_cast<const physics::CollisionModel*>(&visco)}) {
+      auto make = [&gas, m](std::size_t disks, std::uint64_t seed) {
+        const double L = gas.box_side(static_cast<double>(disks));
+        md::Engine e(L, 1.0, 1.0, *m, md::initial_disks(disks, L, 1.0, 1.0, 1.0, seed));
+        e.run(5 * disks);  // melt the lattice: 10 collisions per particle
+        e.resync();
+        return e;
+      };
+      configs.push_back({n, m->name(), [make, n, chunks] {
+                           auto e = make(n, 1);
+                           return measure(e, chunks);
+                         }});
+      layouts.push_back("one box");
+      const std::size_t base = configs.size() - 1;
+      one_box.push_back(base);
+      for (const std::uint64_t k : visits) {
+        configs.push_back({n, m->name(), [make, n, split, k, chunks] {
+                             std::vector<md::Engine> parts;
+                             for (int s = 0; s < split; ++s)
+                               parts.push_back(make(n / split, 1 + static_cast<std::uint64_t>(s)));
+                             return measure_split(parts, k, chunks);
+                           }});
+        layouts.push_back(fmt::format("{} x {}, K = {}", split, n / split, k));
+        one_box.push_back(base);
+      }
+    }
+  }
+  const auto medians = measure_all(configs, repeat, layouts);
+  for (std::size_t c = 0; c < configs.size(); ++c)
+    if (one_box[c] != c)
+      fmt::print("{:>8} {:>14} {:>28}: {:.3f} x the one box (medians)\n", configs[c].n,
+                 configs[c].model, layouts[c], medians[c] / medians[one_box[c]]);
+  return 0;
+}
 
 int bench_md(bool quick, const std::string& checkpoint_dir, int repeat,
              const std::vector<std::size_t>& sizes) {

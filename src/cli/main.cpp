@@ -69,6 +69,19 @@ int main(int argc, char** argv) {
                                fmt::join(viscogas::app::kBenchMdSizes, ",")))
       ->delimiter(',')
       ->check(CLI::Range(std::size_t{100}, std::size_t{10000000}));
+  int bench_split = 0;  // 0: not given
+  bench
+      ->add_option("--split", bench_split,
+                   "md: also step S separate boxes of N/S disks in turns (the ceiling of a "
+                   "sector engine, docs/md.md); N from --sizes (default 100000)")
+      ->check(CLI::Range(2, 64));
+  std::vector<std::uint64_t> bench_visits;
+  bench
+      ->add_option("--visits", bench_visits,
+                   "md --split: collisions per box per turn, e.g. 1000,10000,100000 (the "
+                   "default)")
+      ->delimiter(',')
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1'000'000'000}));
   app.add_subcommand("keys",
                      "print every case key (type, default, range, meaning) as a Markdown table");
   for (auto* sc : {show, check, run}) {
@@ -108,6 +121,29 @@ int main(int argc, char** argv) {
       if (bench_what == "work-precision" && (!bench_checkpoint.empty() || !bench_sizes.empty())) {
         fmt::print(stderr, "viscogas: --checkpoint and --sizes are options of bench md\n");
         return 2;
+      }
+      if (bench_what != "md" && (bench_split != 0 || !bench_visits.empty())) {
+        fmt::print(stderr, "viscogas: --split and --visits are options of bench md\n");
+        return 2;
+      }
+      if (!bench_visits.empty() && bench_split == 0) {
+        fmt::print(stderr, "viscogas: --visits needs --split\n");
+        return 2;
+      }
+      if (bench_split != 0) {
+        if (!bench_checkpoint.empty()) {
+          fmt::print(stderr, "viscogas: --split is for the homogeneous gas, not --checkpoint\n");
+          return 2;
+        }
+        for (const std::size_t n : bench_sizes)
+          if (n / static_cast<std::size_t>(bench_split) < 100) {
+            fmt::print(stderr, "viscogas: --split {} leaves fewer than 100 disks per box of {}\n",
+                       bench_split, n);
+            return 2;
+          }
+        return viscogas::app::bench_md_split(
+            bench_quick, bench_repeat ? bench_repeat : 1, bench_sizes, bench_split,
+            bench_visits.empty() ? std::vector<std::uint64_t>{1000, 10000, 100000} : bench_visits);
       }
       if (!bench_checkpoint.empty() && !bench_sizes.empty()) {
         fmt::print(stderr, "viscogas: --sizes is for the homogeneous gas, not --checkpoint\n");
@@ -158,8 +194,8 @@ int main(int argc, char** argv) {
       const auto out = viscogas::app::run_case(c, opts);
       if (!quiet) {  // the files the run left there, in a fixed order
         std::vector<std::string> files;
-        for (const char* f : {"summary.json", "results.h5", "fields.xdmf", "case.toml",
-                              "checkpoint.bin"})
+        for (const char* f :
+             {"summary.json", "results.h5", "fields.xdmf", "case.toml", "checkpoint.bin"})
           if (std::filesystem::exists(out / f)) files.emplace_back(f);
         fmt::print(stderr, "results in {}/ ({})\n", out.string(), fmt::join(files, ", "));
       }

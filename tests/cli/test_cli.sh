@@ -89,4 +89,13 @@ expect 0 "    2000   viscoelastic" -- "$bin" bench md --quick --sizes 500,2000
 expect 2 "not --checkpoint" -- "$bin" bench md --quick --sizes 500 --checkpoint "$tmp/m"
 expect 2 "" -- "$bin" bench md --sizes 50
 expect 2 "" -- "$bin" bench md --repeat 0
+# The ceiling of a sector engine: one box against separate boxes stepped in turns.
+expect 0 "    2000        elastic            4 x 500, K = 1000" -- "$bin" bench md --quick --split 4 --sizes 2000 --visits 10,1000
+also "4 x 500, K = 10: "
+also "x the one box (medians)"
+expect 2 "--visits needs --split" -- "$bin" bench md --quick --visits 10
+expect 2 "--split and --visits are options of bench md" -- "$bin" bench hydro --split 2
+expect 2 "--split is for the homogeneous gas, not --checkpoint" -- "$bin" bench md --split 2 --checkpoint "$tmp/m"
+expect 2 "--split 64 leaves fewer than 100 disks per box of 1000" -- "$bin" bench md --split 64 --sizes 1000
+expect 2 "" -- "$bin" bench md --split 1
 exit $fail

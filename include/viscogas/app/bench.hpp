@@ -1,6 +1,7 @@
 #pragma once
 // Benchmarks: print what they measure, assert nothing.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 namespace viscogas::app {
@@ -17,4 +18,9 @@ inline const std::vector<std::size_t> kBenchMdSizes{10000, 100000};
 // best, median and worst printed.
 int bench_md(bool quick, const std::string& checkpoint_dir = "", int repeat = 1,
              const std::vector<std::size_t>& sizes = {});
+// The ceiling of a sector engine (docs/md.md, sixteenth session): the homogeneous gas of N
+// disks (each of `sizes`, default 1e5) in one box, against `split` boxes of N / split disks
+// stepped in turns, each of `visits` collisions per box per turn; rates and their ratios.
+int bench_md_split(bool quick, int repeat, const std::vector<std::size_t>& sizes, int split,
+                   const std::vector<std::uint64_t>& visits);
 }  // namespace viscogas::app
