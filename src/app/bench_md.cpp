@@ -13,11 +13,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <random>
 #include <string>
 #include <viscogas/app/bench.hpp>
@@ -253,6 +255,99 @@ int bench_md_split(bool quick, int repeat, const std::vector<std::size_t>& sizes
     if (one_box[c] != c)
       fmt::print("{:>8} {:>14} {:>28}: {:.3f} x the one box (medians)\n", configs[c].n,
                  configs[c].model, layouts[c], medians[c] / medians[one_box[c]]);
+  return 0;
+}
+
+int bench_md_spread(const std::string& checkpoint_dir, std::size_t n) {
+  fmt::print("viscogas {} bench md --spread: how far the disks missing beyond a line reach\n",
+             version());
+  // The gas: from an md run's checkpoint, or the homogeneous elastic gas of n disks.
+  physics::Gas gas;
+  std::unique_ptr<physics::CollisionModel> model;
+  md::EngineState st;
+  if (!checkpoint_dir.empty()) {
+    const auto c = cases::load_case((std::filesystem::path(checkpoint_dir) / "case.toml").string());
+    gas = cases::make_gas(c);
+    model = cases::make_collision_model(c);
+    st = read_md_checkpoint(checkpoint_dir, c);
+    fmt::print("from the checkpoint in {} at C = {:.6g} collisions per particle ({} disks, {}):\n",
+               checkpoint_dir, 2.0 * static_cast<double>(st.stats.collisions) / st.disks.size(),
+               st.disks.size(), model->name());
+  } else {
+    model = std::make_unique<physics::ElasticModel>();
+    const double L = gas.box_side(static_cast<double>(n));
+    md::Engine e(L, 1.0, 1.0, *model, md::initial_disks(n, L, 1.0, 1.0, 1.0, 1));
+    e.run(5 * n);  // melt the lattice: 10 collisions per particle
+    e.resync();
+    st = e.state();
+    fmt::print("homogeneous elastic gas of {} disks, phi = {}, after 10 collisions per particle:\n",
+               n, gas.phi);
+  }
+  const std::size_t disks = st.disks.size();
+  const double L = gas.box_side(static_cast<double>(disks));
+  // B: the same state without the disks of the strip [x_edge, x_edge + gap), the "outside" of
+  // a sector engine's domain.
+  const double gap = 10.0 * gas.sigma, x_edge = 0.5 * L;
+  md::EngineState cut = st;
+  cut.disks.clear();
+  cut.counts.clear();
+  std::vector<long> in_cut(disks, -1);  // each disk's index in B, -1 if removed
+  for (std::size_t k = 0; k < disks; ++k) {
+    if (st.disks[k].x >= x_edge && st.disks[k].x < x_edge + gap) continue;
+    in_cut[k] = static_cast<long>(cut.disks.size());
+    cut.disks.push_back(st.disks[k]);
+    cut.counts.push_back(st.counts[k]);
+  }
+  // The distance of a disk at x from the strip, in sigma (periodic).
+  const auto from_strip = [&](double x) {
+    const auto wrap = [L](double d) { return d - L * std::floor(d / L); };
+    return std::min(wrap(x_edge - x), wrap(x - x_edge - gap)) / gas.sigma;
+  };
+  md::Engine a(L, gas.sigma, gas.mass, *model, st), b(L, gas.sigma, gas.mass, *model, cut);
+  fmt::print(
+      "box side {:.1f} sigma; B has the disks of the strip x in [{:.1f}, {:.1f}) removed ({} "
+      "disks)\nafter each window both stop at the same time; a disk is reached if its positions "
+      "in A and B\ndiffer (by more than 1e-9 sigma); its distance from the strip is taken at the "
+      "window's start:\n",
+      L, x_edge, x_edge + gap, disks - cut.disks.size());
+  fmt::print("{:>28} {:>14} {:>32}\n", "window (collisions/particle)", "disks reached",
+             "distance median, 99%, max (sigma)");
+  const std::uint64_t c0 = a.stats().collisions;
+  for (const double w : {0.25, 0.5, 1.0, 2.0, 4.0, 8.0}) {
+    a.run(static_cast<std::uint64_t>(w * static_cast<double>(disks) / 2) -
+          (a.stats().collisions - c0));
+    const double T = a.physical_time();
+    b.run(UINT64_MAX, T);  // no collision limit
+    // Positions at T from each disk's own time (velocities are not compared: the disks of A's
+    // last collision, at T itself, have new velocities that B's, stopped before T, lack yet).
+    const auto sa = a.state(), sb = b.state();
+    const auto at = [T](const md::EngineState& s, const md::Disk& d, double& x, double& y) {
+      const double te = (T - s.time_before) * s.scale;  // T on the epoch clock
+      x = d.x + d.ux * (te - d.t);
+      y = d.y + d.uy * (te - d.t);
+    };
+    std::vector<double> reached;
+    for (std::size_t k = 0; k < disks; ++k) {
+      if (in_cut[k] < 0) continue;
+      double xa, ya, xb, yb;
+      at(sa, sa.disks[k], xa, ya);
+      at(sb, sb.disks[static_cast<std::size_t>(in_cut[k])], xb, yb);
+      double dx = std::fabs(xa - xb), dy = std::fabs(ya - yb);
+      dx = std::min(dx, L - dx);
+      dy = std::min(dy, L - dy);
+      if (dx > 1e-9 * gas.sigma || dy > 1e-9 * gas.sigma)
+        reached.push_back(from_strip(st.disks[k].x));
+    }
+    std::sort(reached.begin(), reached.end());
+    const auto q = [&](double f) {
+      return reached.empty() ? 0.0
+                             : reached[std::min(reached.size() - 1,
+                                                static_cast<std::size_t>(f * reached.size()))];
+    };
+    fmt::print("{:>28.3g} {:>14} {:>32}\n",
+               2.0 * static_cast<double>(a.stats().collisions - c0) / disks, reached.size(),
+               fmt::format("{:.1f}  {:.1f}  {:.1f}", q(0.5), q(0.99), q(1.0)));
+  }
   return 0;
 }
 

@@ -82,6 +82,11 @@ int main(int argc, char** argv) {
                    "default)")
       ->delimiter(',')
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1'000'000'000}));
+  bool bench_spread = false;
+  bench->add_flag("--spread", bench_spread,
+                  "md: how far the disks missing from a strip reach into the gas in windows of "
+                  "0.25-8 collisions per particle (homogeneous gas of --sizes N, default 100000, "
+                  "or --checkpoint)");
   app.add_subcommand("keys",
                      "print every case key (type, default, range, meaning) as a Markdown table");
   for (auto* sc : {show, check, run}) {
@@ -125,6 +130,21 @@ int main(int argc, char** argv) {
       if (bench_what != "md" && (bench_split != 0 || !bench_visits.empty())) {
         fmt::print(stderr, "viscogas: --split and --visits are options of bench md\n");
         return 2;
+      }
+      if (bench_what != "md" && bench_spread) {
+        fmt::print(stderr, "viscogas: --spread is an option of bench md\n");
+        return 2;
+      }
+      if (bench_spread) {
+        if (bench_split != 0 || !bench_visits.empty() || bench_repeat != 0 || bench_quick ||
+            bench_sizes.size() > 1 || (!bench_sizes.empty() && !bench_checkpoint.empty())) {
+          fmt::print(stderr,
+                     "viscogas: --spread takes one size (--sizes N) or --checkpoint DIR, "
+                     "and no other option\n");
+          return 2;
+        }
+        return viscogas::app::bench_md_spread(bench_checkpoint,
+                                              bench_sizes.empty() ? 100000 : bench_sizes.front());
       }
       if (!bench_visits.empty() && bench_split == 0) {
         fmt::print(stderr, "viscogas: --visits needs --split\n");

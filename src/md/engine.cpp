@@ -526,7 +526,9 @@ void Engine::rescale() {
 }
 
 RunStop Engine::run(std::uint64_t collisions, double t_max) {
-  const std::uint64_t target = stats_.collisions + collisions;
+  // (saturated: "no collision limit", the largest count, must not wrap around)
+  const std::uint64_t target =
+      collisions > UINT64_MAX - stats_.collisions ? UINT64_MAX : stats_.collisions + collisions;
   const double threshold = 0.5 * energy_ref_ * p_.size();  // u2_ below it: rescale
   const bool timed = t_max < INFINITY;                     // (spares a division per event when not)
   while (stats_.collisions < target) {

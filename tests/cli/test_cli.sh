@@ -98,4 +98,10 @@ expect 2 "--split and --visits are options of bench md" -- "$bin" bench hydro --
 expect 2 "--split is for the homogeneous gas, not --checkpoint" -- "$bin" bench md --split 2 --checkpoint "$tmp/m"
 expect 2 "--split 64 leaves fewer than 100 disks per box of 1000" -- "$bin" bench md --split 64 --sizes 1000
 expect 2 "" -- "$bin" bench md --split 1
+# How far the disks missing from a strip reach: from a homogeneous gas and from a checkpoint.
+expect 0 "window (collisions/particle)  disks reached" -- "$bin" bench md --spread --sizes 2000
+also "B has the disks of the strip x in"
+expect 0 "from the checkpoint in $tmp/m at C = 20" -- "$bin" bench md --spread --checkpoint "$tmp/m"
+expect 2 "--spread takes one size (--sizes N) or --checkpoint DIR, and no other option" -- "$bin" bench md --spread --repeat 2
+expect 2 "--spread is an option of bench md" -- "$bin" bench hydro --spread
 exit $fail

@@ -67,6 +67,17 @@ TEST_CASE("md: momentum conserved, no overlaps, energy never increases", "[md]")
   CHECK(0.5 * u2 / b.n <= 1.0);
 }
 
+TEST_CASE("md: a run to a physical time with no collision limit stops at that time", "[md]") {
+  const Box b(400);
+  const physics::ElasticModel elastic;
+  auto e = b.engine(elastic);
+  e.run(1000);  // a count to add to: the limit must not wrap around
+  const double t_end = e.physical_time() + 5.0;
+  CHECK(e.run(UINT64_MAX, t_end) == md::RunStop::kTime);
+  CHECK(e.physical_time() == t_end);
+  CHECK(e.stats().collisions > 1000 + 2 * b.n);  // ~6 collisions per particle in 5 time units
+}
+
 TEST_CASE("md: boxes 3 to 7 cells wide, where neighbourhoods wrap: conservation, no overlaps",
           "[md]") {
   // The engine finds the cells around a disk away from the box edges at fixed index

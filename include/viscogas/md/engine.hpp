@@ -84,7 +84,8 @@ class Engine {
   EngineState state() const;
   // Processes events until `collisions` more binary collisions have happened, or until
   // physical time t_max: then the clock is set to t_max exactly (no event at or after it is
-  // processed; disks reach it at the next synchronise() or resync()).
+  // processed; disks reach it at the next synchronise() or resync()). UINT64_MAX collisions:
+  // no limit.
   RunStop run(std::uint64_t collisions, double t_max = INFINITY);
   // Brings every disk to the current time (positions then valid for all).
   void synchronise();
