@@ -209,7 +209,7 @@ int main(int argc, char** argv) {
     } else if (app.got_subcommand("run")) {
       const auto c = viscogas::cases::load_case(case_name, overrides);
       print_notes(c);
-      viscogas::app::install_interrupt_handlers();
+      viscogas::app::install_interrupt_handlers(!quiet);
       viscogas::app::RunOptions opts{out_dir, force, quiet, command_line, resume};
       const auto out = viscogas::app::run_case(c, opts);
       if (!quiet) {  // the files the run left there, in a fixed order

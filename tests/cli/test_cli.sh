@@ -59,6 +59,7 @@ rc=$?
 [ "$rc" -eq 130 ] || { echo "FAIL: interrupted hydro run exited $rc, expected 130"; cat "$tmp/h.log"; fail=1; }
 [ -e "$tmp/h/checkpoint.bin" ] || { echo "FAIL: interrupted hydro run left no checkpoint.bin"; fail=1; }
 grep -q '"status": "interrupted"' "$tmp/h/summary.json" || { echo "FAIL: summary.json not marked interrupted"; fail=1; }
+grep -q "viscogas: stop requested; the run stops at its next resumable point" "$tmp/h.log" || { echo "FAIL: the stop request was not acknowledged on stderr"; cat "$tmp/h.log"; fail=1; }
 expect 2 "different resolved case" -- "$bin" run prl2004-hd --set hydro.nx=24 --set hydro.ny=24 --set seed=2 --resume "$tmp/h"
 expect 0 "resuming at C =" -- "$bin" run prl2004-hd $h --resume "$tmp/h"
 also "completed after"
