@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +22,7 @@
 #include <functional>
 #include <memory>
 #include <random>
+#include <span>
 #include <string>
 #include <viscogas/app/bench.hpp>
 #include <viscogas/app/run.hpp>
@@ -81,25 +83,77 @@ struct MdSample {
   double cpu;  // processor seconds of the measured engine work
 };
 
-// Collisions per second over `chunks` x 10 collisions per particle from where e is,
-// resynchronised every 10 as md runs with md.series_interval = 10 are.
-MdSample measure(md::Engine& e, int chunks) {
+// Collisions per second over `chunks` x 10 collisions per particle from where `parts` are:
+// engines (boxes) of equal size, stepped in turns, `visit` collisions each per turn (one box:
+// all at once), each resynchronised every 10 of its own collisions per particle, as md runs
+// with md.series_interval = 10 are.
+MdSample measure(std::span<md::Engine> parts, int chunks, std::uint64_t visit = UINT64_MAX) {
   using clock = std::chrono::steady_clock;
-  const auto n = e.size();
-  const auto c0 = e.stats().collisions, s0 = e.stats().invalid_events,
-             x0 = e.stats().cell_crossings;
+  const auto totals = [&parts] {
+    std::array<std::uint64_t, 3> t{};  // collisions, stale events, cell crossings
+    for (const auto& e : parts) {
+      t[0] += e.stats().collisions;
+      t[1] += e.stats().invalid_events;
+      t[2] += e.stats().cell_crossings;
+    }
+    return t;
+  };
+  const auto before = totals();
+  const std::uint64_t resync_every = 10 * parts.front().size() / 2;
+  const std::uint64_t per_box = static_cast<std::uint64_t>(chunks) * resync_every;
   const double cpu0 = cpu_seconds();
   const auto t0 = clock::now();
-  for (int k = 0; k < chunks; ++k) {
-    e.run(10 * n / 2);
-    e.resync();
+  std::vector<std::uint64_t> box_done(parts.size(), 0);
+  while (box_done.front() < per_box) {
+    for (std::size_t b = 0; b < parts.size(); ++b) {
+      // One visit: `visit` collisions, through this box's own resyncs.
+      for (std::uint64_t left = std::min(visit, per_box - box_done[b]); left > 0;) {
+        const std::uint64_t k = std::min(left, resync_every - box_done[b] % resync_every);
+        parts[b].run(k);
+        box_done[b] += k;
+        left -= k;
+        if (box_done[b] % resync_every == 0) parts[b].resync();
+      }
+    }
   }
   const double secs = std::chrono::duration<double>(clock::now() - t0).count();
   const double cpu = cpu_seconds() - cpu0;
-  const auto done = static_cast<double>(e.stats().collisions - c0);
-  return {done / secs, static_cast<double>(e.memory_bytes()) / n,
-          static_cast<double>(e.stats().invalid_events - s0) / done,
-          static_cast<double>(e.stats().cell_crossings - x0) / done, cpu};
+  const auto after = totals();
+  std::size_t n = 0, bytes = 0;
+  for (const auto& e : parts) {
+    n += e.size();
+    bytes += e.memory_bytes();
+  }
+  const auto done = static_cast<double>(after[0] - before[0]);
+  return {done / secs, static_cast<double>(bytes) / static_cast<double>(n),
+          static_cast<double>(after[1] - before[1]) / done,
+          static_cast<double>(after[2] - before[2]) / done, cpu};
+}
+
+// The benches' homogeneous gas: n disks (sigma = m = T0 = 1) from the initial lattice,
+// melted by 10 collisions per particle.
+md::Engine melted_gas(const physics::Gas& gas, const physics::CollisionModel& model, std::size_t n,
+                      std::uint64_t seed = 1) {
+  const double L = gas.box_side(static_cast<double>(n));
+  md::Engine e(L, 1.0, 1.0, model, md::initial_disks(n, L, 1.0, 1.0, 1.0, seed));
+  e.run(5 * n);
+  return e;
+}
+
+// The state of an md run's last checkpoint, with its case's gas and collision model.
+struct CheckpointedGas {
+  physics::Gas gas;
+  std::unique_ptr<physics::CollisionModel> model;
+  md::EngineState state;
+  double box_side() const { return gas.box_side(static_cast<double>(state.disks.size())); }
+  double collisions_per_particle() const {
+    return 2.0 * static_cast<double>(state.stats.collisions) /
+           static_cast<double>(state.disks.size());
+  }
+};
+CheckpointedGas load_checkpointed_gas(const std::string& dir) {
+  const auto c = cases::load_case((std::filesystem::path(dir) / "case.toml").string());
+  return {cases::make_gas(c), cases::make_collision_model(c), read_md_checkpoint(dir, c)};
 }
 
 struct Config {
@@ -156,51 +210,6 @@ std::vector<double> measure_all(const std::vector<Config>& configs, int repeat,
   return medians;
 }
 
-// The same work as measure(), `chunks` x 10 collisions per particle, done by `parts`:
-// separate engines (boxes) of equal size stepped in turns, `visit` collisions each per turn,
-// each resynchronised every 10 of its own collisions per particle.
-MdSample measure_split(std::vector<md::Engine>& parts, std::uint64_t visit, int chunks) {
-  using clock = std::chrono::steady_clock;
-  std::size_t n = 0;
-  std::uint64_t c0 = 0, s0 = 0, x0 = 0;
-  for (const auto& e : parts) {
-    n += e.size();
-    c0 += e.stats().collisions;
-    s0 += e.stats().invalid_events;
-    x0 += e.stats().cell_crossings;
-  }
-  const std::uint64_t per_box = static_cast<std::uint64_t>(chunks) * 10 * parts.front().size() / 2;
-  const std::uint64_t resync_every = 10 * parts.front().size() / 2;
-  const double cpu0 = cpu_seconds();
-  const auto t0 = clock::now();
-  std::vector<std::uint64_t> box_done(parts.size(), 0);
-  while (box_done.front() < per_box) {
-    for (std::size_t b = 0; b < parts.size(); ++b) {
-      // One visit: `visit` collisions, through this box's own resyncs.
-      for (std::uint64_t left = std::min(visit, per_box - box_done[b]); left > 0;) {
-        const std::uint64_t k = std::min(left, resync_every - box_done[b] % resync_every);
-        parts[b].run(k);
-        box_done[b] += k;
-        left -= k;
-        if (box_done[b] % resync_every == 0) parts[b].resync();
-      }
-    }
-  }
-  const double secs = std::chrono::duration<double>(clock::now() - t0).count();
-  const double cpu = cpu_seconds() - cpu0;
-  std::uint64_t c = 0, s = 0, x = 0;
-  std::size_t bytes = 0;
-  for (const auto& e : parts) {
-    c += e.stats().collisions;
-    s += e.stats().invalid_events;
-    x += e.stats().cell_crossings;
-    bytes += e.memory_bytes();
-  }
-  const auto got = static_cast<double>(c - c0);
-  return {got / secs, static_cast<double>(bytes) / n, static_cast<double>(s - s0) / got,
-          static_cast<double>(x - x0) / got, cpu};
-}
-
 }  // namespace
 
 int bench_md_split(bool quick, int repeat, const std::vector<std::size_t>& sizes, int split,
@@ -224,27 +233,21 @@ int bench_md_split(bool quick, int repeat, const std::vector<std::size_t>& sizes
   for (const std::size_t n : ns) {
     for (const physics::CollisionModel* m : {static_cast<const physics::CollisionModel*>(&elastic),
                                              static_cast<const physics::CollisionModel*>(&visco)}) {
-      auto make = [&gas, m](std::size_t disks, std::uint64_t seed) {
-        const double L = gas.box_side(static_cast<double>(disks));
-        md::Engine e(L, 1.0, 1.0, *m, md::initial_disks(disks, L, 1.0, 1.0, 1.0, seed));
-        e.run(5 * disks);  // melt the lattice: 10 collisions per particle
-        e.resync();
-        return e;
-      };
-      configs.push_back({n, m->name(), [make, n, chunks] {
-                           auto e = make(n, 1);
-                           return measure(e, chunks);
+      configs.push_back({n, m->name(), [&gas, m, n, chunks] {
+                           auto e = melted_gas(gas, *m, n);
+                           return measure({&e, 1}, chunks);
                          }});
       layouts.push_back("one box");
       const std::size_t base = configs.size() - 1;
       one_box.push_back(base);
       for (const std::uint64_t k : visits) {
-        configs.push_back({n, m->name(), [make, n, split, k, chunks] {
-                             std::vector<md::Engine> parts;
-                             for (int s = 0; s < split; ++s)
-                               parts.push_back(make(n / split, 1 + static_cast<std::uint64_t>(s)));
-                             return measure_split(parts, k, chunks);
-                           }});
+        configs.push_back(
+            {n, m->name(), [&gas, m, n, split, k, chunks] {
+               std::vector<md::Engine> parts;
+               for (int b = 0; b < split; ++b)
+                 parts.push_back(melted_gas(gas, *m, n / split, 1 + static_cast<std::uint64_t>(b)));
+               return measure(parts, chunks, k);
+             }});
         layouts.push_back(fmt::format("{} x {}, K = {}", split, n / split, k));
         one_box.push_back(base);
       }
@@ -262,29 +265,23 @@ int bench_md_spread(const std::string& checkpoint_dir, std::size_t n) {
   fmt::print("viscogas {} bench md --spread: how far the disks missing beyond a line reach\n",
              version());
   // The gas: from an md run's checkpoint, or the homogeneous elastic gas of n disks.
-  physics::Gas gas;
-  std::unique_ptr<physics::CollisionModel> model;
-  md::EngineState st;
+  CheckpointedGas g;
   if (!checkpoint_dir.empty()) {
-    const auto c = cases::load_case((std::filesystem::path(checkpoint_dir) / "case.toml").string());
-    gas = cases::make_gas(c);
-    model = cases::make_collision_model(c);
-    st = read_md_checkpoint(checkpoint_dir, c);
+    g = load_checkpointed_gas(checkpoint_dir);
     fmt::print("from the checkpoint in {} at C = {:.6g} collisions per particle ({} disks, {}):\n",
-               checkpoint_dir, 2.0 * static_cast<double>(st.stats.collisions) / st.disks.size(),
-               st.disks.size(), model->name());
+               checkpoint_dir, g.collisions_per_particle(), g.state.disks.size(), g.model->name());
   } else {
-    model = std::make_unique<physics::ElasticModel>();
-    const double L = gas.box_side(static_cast<double>(n));
-    md::Engine e(L, 1.0, 1.0, *model, md::initial_disks(n, L, 1.0, 1.0, 1.0, 1));
-    e.run(5 * n);  // melt the lattice: 10 collisions per particle
-    e.resync();
-    st = e.state();
+    g.model = std::make_unique<physics::ElasticModel>();
+    auto e = melted_gas(g.gas, *g.model, n);
+    e.resync();  // (an engine state is one right after a resync)
+    g.state = e.state();
     fmt::print("homogeneous elastic gas of {} disks, phi = {}, after 10 collisions per particle:\n",
-               n, gas.phi);
+               n, g.gas.phi);
   }
+  const auto& gas = g.gas;
+  const auto& st = g.state;
   const std::size_t disks = st.disks.size();
-  const double L = gas.box_side(static_cast<double>(disks));
+  const double L = g.box_side();
   // B: the same state without the disks of the strip [x_edge, x_edge + gap), the "outside" of
   // a sector engine's domain.
   const double gap = 10.0 * gas.sigma, x_edge = 0.5 * L;
@@ -303,7 +300,7 @@ int bench_md_spread(const std::string& checkpoint_dir, std::size_t n) {
     const auto wrap = [L](double d) { return d - L * std::floor(d / L); };
     return std::min(wrap(x_edge - x), wrap(x - x_edge - gap)) / gas.sigma;
   };
-  md::Engine a(L, gas.sigma, gas.mass, *model, st), b(L, gas.sigma, gas.mass, *model, cut);
+  md::Engine a(L, gas.sigma, gas.mass, *g.model, st), b(L, gas.sigma, gas.mass, *g.model, cut);
   fmt::print(
       "box side {:.1f} sigma; B has the disks of the strip x in [{:.1f}, {:.1f}) removed ({} "
       "disks)\nafter each window both stop at the same time; a disk is reached if its positions "
@@ -357,18 +354,13 @@ int bench_md(bool quick, const std::string& checkpoint_dir, int repeat,
   fmt::print("memory before: {}\n", memory_latency());
   const int chunks = quick ? 2 : 10;
   if (!checkpoint_dir.empty()) {
-    const auto c = cases::load_case((std::filesystem::path(checkpoint_dir) / "case.toml").string());
-    const auto case_gas = cases::make_gas(c);
-    const auto model = cases::make_collision_model(c);
-    const auto st = read_md_checkpoint(checkpoint_dir, c);
-    const double L = case_gas.box_side(static_cast<double>(st.disks.size()));
-    const double C = 2.0 * static_cast<double>(st.stats.collisions) / st.disks.size();
+    const auto g = load_checkpointed_gas(checkpoint_dir);
     fmt::print("from the checkpoint in {} at C = {:.6g} collisions per particle (phi = {}):\n",
-               checkpoint_dir, C, case_gas.phi);
-    measure_all({{st.disks.size(), model->name(),
+               checkpoint_dir, g.collisions_per_particle(), g.gas.phi);
+    measure_all({{g.state.disks.size(), g.model->name(),
                   [&] {
-                    md::Engine e(L, case_gas.sigma, case_gas.mass, *model, st);
-                    return measure(e, chunks);
+                    md::Engine e(g.box_side(), g.gas.sigma, g.gas.mass, *g.model, g.state);
+                    return measure({&e, 1}, chunks);
                   }}},
                 repeat);
     return 0;
@@ -383,10 +375,8 @@ int bench_md(bool quick, const std::string& checkpoint_dir, int repeat,
     for (const physics::CollisionModel* m : {static_cast<const physics::CollisionModel*>(&elastic),
                                              static_cast<const physics::CollisionModel*>(&visco)}) {
       configs.push_back({n, m->name(), [&gas, m, n, chunks] {
-                           const double L = gas.box_side(static_cast<double>(n));
-                           md::Engine e(L, 1.0, 1.0, *m, md::initial_disks(n, L, 1.0, 1.0, 1.0, 1));
-                           e.run(5 * n);  // melt the lattice: 10 collisions per particle
-                           return measure(e, chunks);
+                           auto e = melted_gas(gas, *m, n);
+                           return measure({&e, 1}, chunks);
                          }});
     }
   }
