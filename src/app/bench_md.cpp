@@ -140,6 +140,15 @@ md::Engine melted_gas(const physics::Gas& gas, const physics::CollisionModel& mo
   return e;
 }
 
+// The collision models the homogeneous-gas benches measure: elastic, and viscoelastic with
+// the paper's parameters.
+const std::array<const physics::CollisionModel*, 2>& bench_models() {
+  static const physics::ElasticModel elastic;
+  static const physics::ViscoelasticModel visco(physics::ViscoelasticParams{});
+  static const std::array<const physics::CollisionModel*, 2> models{&elastic, &visco};
+  return models;
+}
+
 // The state of an md run's last checkpoint, with its case's gas and collision model.
 struct CheckpointedGas {
   physics::Gas gas;
@@ -218,8 +227,6 @@ int bench_md_split(bool quick, int repeat, const std::vector<std::size_t>& sizes
   fmt::print("memory before: {}\n", memory_latency());
   const int chunks = quick ? 2 : 10;
   const physics::Gas gas;
-  const physics::ElasticModel elastic;
-  const physics::ViscoelasticModel visco(physics::ViscoelasticParams{});
   fmt::print(
       "homogeneous gas, phi = 0.2, after 10 collisions per particle melting the lattice;\n"
       "N disks in one box, against {} boxes of N/{} disks each (the same data in all), stepped\n"
@@ -231,8 +238,7 @@ int bench_md_split(bool quick, int repeat, const std::vector<std::size_t>& sizes
   std::vector<std::size_t> one_box;  // for each configuration, the row of its one box
   const auto& ns = sizes.empty() ? std::vector<std::size_t>{100000} : sizes;
   for (const std::size_t n : ns) {
-    for (const physics::CollisionModel* m : {static_cast<const physics::CollisionModel*>(&elastic),
-                                             static_cast<const physics::CollisionModel*>(&visco)}) {
+    for (const physics::CollisionModel* m : bench_models()) {
       configs.push_back({n, m->name(), [&gas, m, n, chunks] {
                            auto e = melted_gas(gas, *m, n);
                            return measure({&e, 1}, chunks);
@@ -365,15 +371,12 @@ int bench_md(bool quick, const std::string& checkpoint_dir, int repeat,
                 repeat);
     return 0;
   }
-  physics::Gas gas;
-  const physics::ElasticModel elastic;
-  const physics::ViscoelasticModel visco(physics::ViscoelasticParams{});
+  const physics::Gas gas;
   fmt::print("homogeneous gas, phi = 0.2, after 10 collisions per particle melting the lattice:\n");
   std::vector<Config> configs;
   const auto& ns = sizes.empty() ? kBenchMdSizes : sizes;
   for (const std::size_t n : ns) {
-    for (const physics::CollisionModel* m : {static_cast<const physics::CollisionModel*>(&elastic),
-                                             static_cast<const physics::CollisionModel*>(&visco)}) {
+    for (const physics::CollisionModel* m : bench_models()) {
       configs.push_back({n, m->name(), [&gas, m, n, chunks] {
                            auto e = melted_gas(gas, *m, n);
                            return measure({&e, 1}, chunks);
