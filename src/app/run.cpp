@@ -32,7 +32,8 @@ void write_provenance(io::Hdf5File& h5, const cases::CaseDocument& c, const RunO
 }
 
 std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&magic)[8],
-                              const std::string& kind, const std::string& case_text,
+                              const std::string& kind, const cases::CaseDocument& c,
+                              const std::vector<std::string>& may_differ, std::string* stored_case,
                               const char* older, bool* is_older) {
   std::ifstream i(file, std::ios::binary);
   if (!i) throw cases::CaseError({{file.string(), "", "no checkpoint to resume from"}});
@@ -42,11 +43,33 @@ std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&ma
   if (!i || (std::memcmp(word, magic, 8) != 0 && !old_format))
     throw cases::CaseError({{file.string(), "", "not a viscogas " + kind + " checkpoint"}});
   if (is_older) *is_older = old_format;
-  if (io::get_string(i) != case_text)
-    throw cases::CaseError(
-        {{file.string(), "",
-          "the checkpoint was made with a different resolved case; resume with the same case and "
-          "--set options (its case.toml is in the same directory)"}});
+  std::string stored = io::get_string(i);
+  if (stored != c.to_toml()) {
+    // Which keys differ (the texts may also differ only in form, between versions).
+    std::vector<std::string> differ;
+    bool readable = true;
+    try {
+      differ = cases::differing_keys(cases::parse_case(stored, file.string(), c.name()), c);
+    } catch (const cases::CaseError&) {
+      readable = false;
+    }
+    std::erase_if(differ, [&](const std::string& k) {
+      return std::find(may_differ.begin(), may_differ.end(), k) != may_differ.end();
+    });
+    if (!readable || !differ.empty())
+      throw cases::CaseError(
+          {{file.string(), "",
+            fmt::format("the checkpoint was made with a different resolved case ({}); resume "
+                        "with the same case and --set options (its case.toml is in the same "
+                        "directory){}",
+                        readable ? fmt::format("{} differ{}", fmt::join(differ, ", "),
+                                               differ.size() == 1 ? "s" : "")
+                                 : "not a valid case of this version",
+                        may_differ.empty() ? std::string()
+                                           : fmt::format("; to extend the run, change only {}",
+                                                         fmt::join(may_differ, ", ")))}});
+  }
+  if (stored_case) *stored_case = std::move(stored);
   return i;
 }
 

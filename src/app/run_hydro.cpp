@@ -83,9 +83,9 @@ void write_hydro_checkpoint(const io::OutputDir& od, const std::string& case_tex
 }
 
 hydro::RunCheckpoint read_hydro_checkpoint(const std::filesystem::path& dir,
-                                           const std::string& case_text) {
+                                           const cases::CaseDocument& c) {
   const auto file = dir / "checkpoint.bin";
-  std::ifstream i = open_checkpoint(file, kMagic, "hydro", case_text);
+  std::ifstream i = open_checkpoint(file, kMagic, "hydro", c);
   hydro::RunCheckpoint k;
   get(i, k.tau), get(i, k.step), get(i, k.rhs_evaluations), get(i, k.wall_seconds);
   get_vec(i, k.y);
@@ -180,7 +180,7 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
   HydroProblem p(c);
   const std::string case_text = c.to_toml();
   std::optional<hydro::RunCheckpoint> from;
-  if (!opts.resume_dir.empty()) from = read_hydro_checkpoint(od.path(), case_text);
+  if (!opts.resume_dir.empty()) from = read_hydro_checkpoint(od.path(), c);
   const std::size_t size = p.rhs->layout().size();
   if (from && from->y.size() != size)
     throw cases::CaseError({{od.final_path("checkpoint.bin").string(), "",

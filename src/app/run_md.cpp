@@ -1,7 +1,9 @@
 // Case -> md::Engine, run in chunks of md.series_interval collisions per particle, with
 // checkpoints and --resume; outputs summary.json, results.h5 (docs/outputs.md, docs/md.md).
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -79,6 +81,12 @@ struct RunnerState {
   double wall_seconds = 0;  // the run's wall time up to this checkpoint, all its parts
 };
 
+// The keys in which a resumed md run may differ from its checkpoint's case: it is then
+// extended (docs/outputs.md, "Extending a run"). All other keys shape the trajectory or the
+// outputs so far.
+const std::vector<std::string> kExtensionKeys = {"md.end.value", "md.checkpoint_interval",
+                                                 "output.snapshots"};
+
 // Format 4 adds wall_seconds to format 3, which is still read (as 0 s before the resume).
 constexpr char kMagic[8] = {'V', 'G', 'M', 'D', 'C', 'K', 'P', '4'};
 constexpr char kMagicFormat3[8] = {'V', 'G', 'M', 'D', 'C', 'K', 'P', '3'};
@@ -111,10 +119,13 @@ void write_checkpoint(const io::OutputDir& od, const std::string& case_text,
   });
 }
 
-void read_checkpoint(const std::filesystem::path& file, const std::string& case_text,
-                     md::EngineState& e, RunnerState& r) {
+// `stored_case`, if given, receives the checkpoint's resolved case (it may differ from c in
+// kExtensionKeys).
+void read_checkpoint(const std::filesystem::path& file, const cases::CaseDocument& c,
+                     md::EngineState& e, RunnerState& r, std::string* stored_case = nullptr) {
   bool format3 = false;
-  std::ifstream i = open_checkpoint(file, kMagic, "md", case_text, kMagicFormat3, &format3);
+  std::ifstream i =
+      open_checkpoint(file, kMagic, "md", c, kExtensionKeys, stored_case, kMagicFormat3, &format3);
   get_vec(i, e.disks);
   get_vec(i, e.counts);
   get(i, e.scale), get(i, e.time_before), get(i, e.energy_ref), get(i, e.stats);
@@ -138,6 +149,61 @@ void read_checkpoint(const std::filesystem::path& file, const std::string& case_
     get_vec(i, s.nu), get_vec(i, s.wx), get_vec(i, s.wy), get_vec(i, s.theta);
   }
   if (!i) throw cases::CaseError({{file.string(), "", "truncated checkpoint"}});
+  if (r.rows.empty()) throw cases::CaseError({{file.string(), "", "checkpoint without a row"}});
+}
+
+// summary.json's "resumed" for a run of case c resumed from a checkpoint (`file`) made with
+// the case `stored`, whose outputs so far are rs: where it resumed, and whether it repeats
+// the uninterrupted run of c exactly. If the two cases differ (then only in kExtensionKeys),
+// the run is extended: c's end and snapshots are checked against what the checkpoint has
+// done (CaseError for what can no longer be done).
+nlohmann::json resume_record(const cases::CaseDocument& c, const std::string& stored,
+                             const RunnerState& rs, const std::filesystem::path& file) {
+  const Row& at = rs.rows.back();
+  nlohmann::json j = {{"at_collisions", at.collisions}, {"at_time", at.time}};
+  const auto old = stored == c.to_toml() ? c : cases::parse_case(stored, file.string(), c.name());
+  if (cases::differing_keys(old, c).empty()) {
+    // Every checkpoint is taken where the run of its own case resynchronises.
+    j["exact"] = true;
+    return j;
+  }
+  const bool by_collisions = c.get_string("md.end.unit") == "collisions";
+  const double old_end = old.get_float("md.end.value"), end = c.get_float("md.end.value");
+  const double done = by_collisions ? at.collisions : at.time;
+  std::vector<cases::Diagnostic> d;
+  if (end < done)
+    d.push_back(c.problem("md.end.value",
+                          fmt::format("{} is before the checkpoint, at {} = {}: --resume can "
+                                      "extend a run, not shorten it",
+                                      end, by_collisions ? "C" : "t", done)));
+  const auto was = old.get_float_array("output.snapshots");
+  const auto now = c.get_float_array("output.snapshots");
+  const auto taken = static_cast<std::ptrdiff_t>(rs.snapshots.size());
+  if (static_cast<std::ptrdiff_t>(now.size()) < taken ||
+      !std::equal(was.begin(), was.begin() + taken, now.begin())) {
+    d.push_back(c.problem(
+        "output.snapshots",
+        fmt::format("the checkpoint has taken the snapshots at C = [{}]: the list must begin "
+                    "with them",
+                    fmt::join(was.begin(), was.begin() + taken, ", "))));
+  } else {
+    for (auto k = now.begin() + taken; k != now.end(); ++k)
+      if (*k <= at.collisions) {
+        d.push_back(c.problem("output.snapshots",
+                              fmt::format("C = {} is not after the checkpoint's C = {}: that "
+                                          "snapshot can no longer be taken",
+                                          *k, at.collisions)));
+        break;
+      }
+  }
+  if (!d.empty()) throw cases::CaseError(d);
+  // The run of c resynchronises where the old run did, except at the old end when that
+  // cut a chunk of md.series_interval short (an end by time always does).
+  const double q = old_end / c.get_float("md.series_interval");
+  const bool at_old_end = done >= old_end * (1 - 1e-12);
+  j["extended_from_end"] = old_end;
+  j["exact"] = !at_old_end || (by_collisions && std::abs(q - std::round(q)) < 1e-9);
+  return j;
 }
 
 }  // namespace
@@ -145,7 +211,7 @@ void read_checkpoint(const std::filesystem::path& file, const std::string& case_
 md::EngineState read_md_checkpoint(const std::filesystem::path& dir, const cases::CaseDocument& c) {
   md::EngineState st;
   RunnerState rs;
-  read_checkpoint(dir / "checkpoint.bin", c.to_toml(), st, rs);
+  read_checkpoint(dir / "checkpoint.bin", c, st, rs);
   return st;
 }
 
@@ -170,10 +236,25 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
 
   RunnerState rs;
   std::unique_ptr<md::Engine> engine;
+  nlohmann::json resumed;  // summary.json's "resumed" (null: not resumed)
   if (!opts.resume_dir.empty()) {
     md::EngineState st;
-    read_checkpoint(od.final_path("checkpoint.bin"), case_text, st, rs);
+    std::string stored_case;
+    const auto file = od.final_path("checkpoint.bin");
+    read_checkpoint(file, c, st, rs, &stored_case);
+    resumed = resume_record(c, stored_case, rs, file);
     engine = std::make_unique<md::Engine>(L, gas.sigma, gas.mass, *model, st);
+    if (!opts.quiet)
+      fmt::print(stderr, "md {}: resuming at C = {:.6g}{}\n", c.name(),
+                 resumed["at_collisions"].get<double>(),
+                 !resumed.contains("extended_from_end")
+                     ? std::string()
+                     : fmt::format(", extending the run from md.end.value = {} to {} ({})",
+                                   resumed["extended_from_end"].get<double>(), end,
+                                   resumed["exact"].get<bool>()
+                                       ? "the same as an uninterrupted run to the new end"
+                                       : "not bit for bit an uninterrupted run to the new end: "
+                                         "the old end cut a series interval short"));
   } else {
     engine = std::make_unique<md::Engine>(
         L, gas.sigma, gas.mass, *model,
@@ -186,9 +267,14 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
   auto wall_this_part = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   };
+  // C of the checkpoint on disk (an extension's holds the old case: it is written anew).
+  double checkpoint_at = resumed.is_null() || resumed.contains("extended_from_end")
+                             ? -1.0
+                             : e.collisions_per_particle();
   auto checkpoint = [&] {
     rs.wall_seconds = wall_before + wall_this_part();
     write_checkpoint(od, case_text, e.state(), rs);
+    checkpoint_at = e.collisions_per_particle();
   };
   auto record = [&] {
     const std::vector<md::Disk> disks = e.disks();  // id order, all at the current time
@@ -304,7 +390,10 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
     }
   }
   reporter.finish();
-  if (status == "interrupted") checkpoint();
+  // The last checkpoint: of an interrupted run, to resume it; of a completed one, to extend it.
+  if ((status == "interrupted" || status == "completed") &&
+      e.collisions_per_particle() != checkpoint_at)
+    checkpoint();
   const double wall = wall_this_part();
 
   // --- outputs ---
@@ -332,6 +421,7 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
       snapshots_not_reached(c, rs.snapshots.size(), status, e.collisions_per_particle(), opts);
   j["wall_time_s"] = wall_before + wall;  // all parts of a resumed run
   j["wall_time_this_session_s"] = wall;
+  if (!resumed.is_null()) j["resumed"] = resumed;
   j["collisions_per_second_this_session"] = (st.collisions - coll0) / wall;
   e.synchronise();
   j["min_separation_over_sigma"] = e.min_separation();
@@ -397,6 +487,9 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
     }
     od.commit("results.h5");
   }
+  // A resumed run's case (an extended run's: the new one) replaces case.toml, before
+  // summary.json (written last: a completed run is one whose case.toml and summary.json say so).
+  if (!resumed.is_null()) od.write_text("case.toml", case_text);
   od.write_text("summary.json", j.dump(2) + "\n");
   if (!opts.quiet)
     fmt::print(stderr,

@@ -641,6 +641,17 @@ std::string CaseDocument::to_toml() const {
   return out;
 }
 
+std::vector<std::string> differing_keys(const CaseDocument& a, const CaseDocument& b) {
+  std::vector<std::string> keys;
+  for (const auto& spec : case_schema().keys) {
+    const auto* x = view_at(a.table(), spec.path).node();
+    const auto* y = view_at(b.table(), spec.path).node();
+    if ((x == nullptr) != (y == nullptr) || (x && value_text(*x) != value_text(*y)))
+      keys.push_back(spec.path);
+  }
+  return keys;
+}
+
 const toml::node& CaseDocument::at(const std::string& path) const {
   const auto v = view_at(resolved_, path);
   if (!v.node()) throw std::logic_error("case key not resolved: " + path);

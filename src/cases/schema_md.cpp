@@ -34,7 +34,9 @@ void add_md_schema(Schema& s) {
   k.push_back(
       {.path = "md.checkpoint_interval",
        .type = ValueType::kFloat,
-       .description = "collisions per particle between checkpoints (0: only when interrupted)",
+       .description =
+           "collisions per particle between checkpoints; one is also written at the end and when "
+           "interrupted (0: only those)",
        .default_toml = "0.0",
        .min = 0.0,
        .when = {md}});

@@ -48,7 +48,7 @@ Parts run_in_parts(const cases::CaseDocument& c, long stop_after) {
     };
     p.first = hydro::run(*hp.rhs, *stepper, y, hp.settings, hooks);
   }
-  p.checkpoint = app::read_hydro_checkpoint(dir, c.to_toml());
+  p.checkpoint = app::read_hydro_checkpoint(dir, c);
   {
     app::HydroProblem hp(c);
     auto stepper = hydro::make_time_stepper(hp.stepper, p.checkpoint.y.size());

@@ -67,11 +67,75 @@ TEST_CASE("md run resumed from a checkpoint reproduces the uninterrupted run exa
   resume_a.resume_dir = a;
   CHECK(app::run_case(c, resume_a) == a);
   CHECK(fs::last_write_time(a / "summary.json") == written);
-  // A different case cannot resume this checkpoint.
+  // A different case (other than a later end: see the next test) cannot resume this
+  // checkpoint.
   const auto other = cases::load_case(
-      "md-quick", {"gas.N=1000", "md.end.value=301.0", "md.checkpoint_interval=200.0",
+      "md-quick", {"gas.N=1000", "seed=2", "md.end.value=300.0", "md.checkpoint_interval=200.0",
                    "output.snapshots=[0.0, 250.0]"});
-  CHECK_THROWS_AS(app::run_case(other, resume), cases::CaseError);
+  CHECK_THROWS_WITH(app::run_case(other, resume), Catch::Contains("(seed differs)"));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST_CASE("md run extended by --resume with a later end repeats the longer run exactly", "[md]") {
+  const fs::path a = fs::temp_directory_path() / "viscogas-test-md-extend-a";
+  const fs::path b = fs::temp_directory_path() / "viscogas-test-md-extend-b";
+  fs::remove_all(a);
+  fs::remove_all(b);
+  auto md_quick = [](const char* end, const char* snapshots) {
+    return cases::load_case("md-quick", {"gas.N=1000", std::string("md.end.value=") + end,
+                                         std::string("output.snapshots=") + snapshots});
+  };
+  // a: to C = 300 (a multiple of md-quick's series interval, 2), then extended to 500 with a
+  // snapshot added; b: straight to 500. A completed run leaves its last checkpoint.
+  app::run_case(md_quick("300.0", "[0.0, 250.0]"), {a, false, true, "test"});
+  REQUIRE(fs::exists(a / "checkpoint.bin"));
+  const auto longer = md_quick("500.0", "[0.0, 250.0, 400.0]");
+  app::run_case(longer, {b, false, true, "test"});
+  app::RunOptions resume{{}, false, true, "test"};
+  resume.resume_dir = a;
+  app::run_case(longer, resume);
+  for (const char* name : {"E", "collisions", "time", "pressure", "kurtosis"}) {
+    INFO(name);
+    const auto x = read_series(a / "results.h5", name), y = read_series(b / "results.h5", name);
+    REQUIRE(x.size() == y.size());
+    for (std::size_t i = 0; i < x.size(); ++i)
+      CHECK((x[i] == y[i] || (std::isnan(x[i]) && std::isnan(y[i]))));
+  }
+  CHECK(read_dataset(a / "results.h5", "/snapshots/002/x") ==
+        read_dataset(b / "results.h5", "/snapshots/002/x"));
+  auto summary = [](const fs::path& dir) {
+    std::ifstream i(dir / "summary.json");
+    return nlohmann::json::parse(i);
+  };
+  const auto ja = summary(a);
+  CHECK(ja["final"] == summary(b)["final"]);
+  CHECK(ja["resumed"]["extended_from_end"] == 300.0);
+  CHECK(ja["resumed"]["at_collisions"] == 300.0);
+  CHECK(ja["resumed"]["exact"] == true);
+  // The extended run's case replaces the old one: resuming it again does nothing.
+  std::ifstream case_file(a / "case.toml");
+  CHECK(std::string(std::istreambuf_iterator<char>(case_file), {}) == longer.to_toml());
+  const auto written = fs::last_write_time(a / "summary.json");
+  app::run_case(longer, resume);
+  CHECK(fs::last_write_time(a / "summary.json") == written);
+
+  // What can no longer be done is refused, naming the key: an earlier end, a snapshot taken
+  // left out, a new one before the checkpoint (at C = 500).
+  CHECK_THROWS_WITH(app::run_case(md_quick("450.0", "[0.0, 250.0, 400.0]"), resume),
+                    Catch::Contains("md.end.value: 450 is before the checkpoint, at C = 500"));
+  CHECK_THROWS_WITH(app::run_case(md_quick("600.0", "[0.0, 400.0]"), resume),
+                    Catch::Contains("the list must begin with them"));
+  CHECK_THROWS_WITH(app::run_case(md_quick("600.0", "[0.0, 250.0, 400.0, 480.0]"), resume),
+                    Catch::Contains("C = 480 is not after the checkpoint's C = 500"));
+  // An end inside a series interval (501) cuts it short; extended from there, the run
+  // resynchronises elsewhere than the uninterrupted one, and says so.
+  app::run_case(md_quick("501.0", "[0.0, 250.0, 400.0]"), resume);
+  CHECK(summary(a)["resumed"]["exact"] == true);  // from 500, a multiple of 2
+  app::run_case(md_quick("600.0", "[0.0, 250.0, 400.0]"), resume);
+  CHECK(summary(a)["resumed"]["at_collisions"] == 501.0);
+  CHECK(summary(a)["resumed"]["exact"] == false);
+  CHECK(summary(a)["final"]["collisions_per_particle"] == 600.0);
   fs::remove_all(a);
   fs::remove_all(b);
 }

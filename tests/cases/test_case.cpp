@@ -246,3 +246,17 @@ TEST_CASE("md: too few disks, or too dense for the initial square lattice, refus
   CHECK(problems({"gas.N=17", "gas.phi=0.53"}).empty());
   CHECK_THAT(problems({"gas.N=17", "gas.phi=0.54"}), Contains("below phi = 0.5341"));
 }
+
+TEST_CASE("differing_keys names the resolved keys two cases disagree on", "[unit]") {
+  const auto a = load_case("linear-shear");
+  CHECK(differing_keys(a, load_case("linear-shear")).empty());
+  // A case read back from its own resolved text is the same case.
+  CHECK(differing_keys(a, parse_case(a.to_toml(), "text", "linear-shear")).empty());
+  const auto b = load_case("linear-shear", {"linear.rtol=1e-6", "seed=5"});
+  CHECK(differing_keys(a, b) == std::vector<std::string>{"seed", "linear.rtol"});
+  // Keys of another module: present in one case only.
+  const auto md = load_case("md-quick");
+  const auto keys = differing_keys(a, md);
+  CHECK(std::find(keys.begin(), keys.end(), "md.end.value") != keys.end());
+  CHECK(std::find(keys.begin(), keys.end(), "linear.rtol") != keys.end());
+}

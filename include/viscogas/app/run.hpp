@@ -32,12 +32,16 @@ void write_provenance(io::Hdf5File& h5, const cases::CaseDocument& c, const RunO
 
 // Opens a checkpoint file of an md or hydro run for reading, past its header: its magic
 // word must be `magic` (else "not a viscogas <kind> checkpoint"), and it must have been made
-// with the resolved case case_text. CaseError if not, or if there is no such file.
+// with the resolved case c, except for the keys in `may_differ` (md's extension keys).
+// CaseError if not (naming the keys that differ), or if there is no such file.
+// `stored_case`: if given, receives the checkpoint's resolved case (TOML text).
 // `older`: the magic word of the previous format, which the caller still reads (nullptr:
 // none); *is_older then says whether the file has it.
 std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&magic)[8],
-                              const std::string& kind, const std::string& case_text,
-                              const char* older = nullptr, bool* is_older = nullptr);
+                              const std::string& kind, const cases::CaseDocument& c,
+                              const std::vector<std::string>& may_differ = {},
+                              std::string* stored_case = nullptr, const char* older = nullptr,
+                              bool* is_older = nullptr);
 // Its counterpart: writes DIR/checkpoint.bin atomically (the partial file renamed when
 // whole), the header that open_checkpoint checks, then what `body` writes.
 void save_checkpoint(const io::OutputDir& od, const char (&magic)[8], const std::string& case_text,
@@ -93,6 +97,6 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
 void write_hydro_checkpoint(const io::OutputDir& od, const std::string& case_text,
                             const hydro::RunCheckpoint& k);
 hydro::RunCheckpoint read_hydro_checkpoint(const std::filesystem::path& dir,
-                                           const std::string& case_text);
+                                           const cases::CaseDocument& c);
 
 }  // namespace viscogas::app

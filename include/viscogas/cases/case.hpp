@@ -89,6 +89,10 @@ struct CaseListing {
 };
 std::vector<CaseListing> list_cases();
 
+// The schema keys whose resolved values differ between cases a and b (or that only one of
+// them has), in schema order: what a checkpoint's case and a resuming case disagree on.
+std::vector<std::string> differing_keys(const CaseDocument& a, const CaseDocument& b);
+
 // Edit distance, for "did you mean" hints.
 std::size_t edit_distance(const std::string& a, const std::string& b);
 
