@@ -73,6 +73,36 @@ std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&ma
   return i;
 }
 
+void check_extension(const cases::CaseDocument& c, const cases::CaseDocument& old,
+                     const std::string& end_key, const std::string& unit, double done,
+                     std::size_t taken, double at_collisions) {
+  std::vector<cases::Diagnostic> d;
+  const double end = c.get_float(end_key);
+  if (end < done)
+    d.push_back(c.problem(end_key, fmt::format("{} is before the checkpoint, at {} = {}: --resume "
+                                               "can extend a run, not shorten it",
+                                               end, unit, done)));
+  const auto was = old.get_float_array("output.snapshots");
+  const auto now = c.get_float_array("output.snapshots");
+  const auto k = static_cast<std::ptrdiff_t>(taken);
+  if (static_cast<std::ptrdiff_t>(now.size()) < k ||
+      !std::equal(was.begin(), was.begin() + k, now.begin())) {
+    d.push_back(c.problem("output.snapshots",
+                          fmt::format("the checkpoint has taken the snapshots at C = [{}]: the "
+                                      "list must begin with them",
+                                      fmt::join(was.begin(), was.begin() + k, ", "))));
+  } else {
+    const auto early =
+        std::find_if(now.begin() + k, now.end(), [&](double s) { return s <= at_collisions; });
+    if (early != now.end())
+      d.push_back(c.problem("output.snapshots",
+                            fmt::format("C = {} is not after the checkpoint's C = {}: that "
+                                        "snapshot can no longer be taken",
+                                        *early, at_collisions)));
+  }
+  if (!d.empty()) throw cases::CaseError(d);
+}
+
 void save_checkpoint(const io::OutputDir& od, const char (&magic)[8], const std::string& case_text,
                      const std::function<void(std::ostream&)>& body) {
   {

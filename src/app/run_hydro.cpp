@@ -31,6 +31,19 @@ using io::get, io::get_vec, io::get_string, io::put, io::put_vec, io::put_string
 
 constexpr char kMagic[8] = {'V', 'G', 'H', 'D', 'C', 'K', 'P', '2'};
 
+// The keys in which a resumed hydro run may differ from its checkpoint's case: it is then
+// extended (docs/outputs.md, "Extending a run"). All other keys shape the trajectory or the
+// outputs so far.
+const std::vector<std::string> kExtensionKeys = {"hydro.end.value", "hydro.checkpoint_minutes",
+                                                 "output.snapshots"};
+
+// An extension: the checkpoint's end (NaN: the run is not extended), and whether that end
+// shortened the step that reached it (then the run cannot repeat the longer one's steps).
+struct Extension {
+  double from_end = NAN;
+  bool cut_short = false;
+};
+
 // The scalar fields of a time-series row, in checkpoint order: one list for both directions.
 constexpr double hydro::Diagnostics::*kRowFields[] = {&hydro::Diagnostics::tau,
                                                       &hydro::Diagnostics::collisions,
@@ -83,9 +96,9 @@ void write_hydro_checkpoint(const io::OutputDir& od, const std::string& case_tex
 }
 
 hydro::RunCheckpoint read_hydro_checkpoint(const std::filesystem::path& dir,
-                                           const cases::CaseDocument& c) {
+                                           const cases::CaseDocument& c, std::string* stored_case) {
   const auto file = dir / "checkpoint.bin";
-  std::ifstream i = open_checkpoint(file, kMagic, "hydro", c);
+  std::ifstream i = open_checkpoint(file, kMagic, "hydro", c, kExtensionKeys, stored_case);
   hydro::RunCheckpoint k;
   get(i, k.tau), get(i, k.step), get(i, k.rhs_evaluations), get(i, k.wall_seconds);
   get_vec(i, k.y);
@@ -180,11 +193,32 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
   HydroProblem p(c);
   const std::string case_text = c.to_toml();
   std::optional<hydro::RunCheckpoint> from;
-  if (!opts.resume_dir.empty()) from = read_hydro_checkpoint(od.path(), c);
+  std::string stored_case;
+  if (!opts.resume_dir.empty()) from = read_hydro_checkpoint(od.path(), c, &stored_case);
   const std::size_t size = p.rhs->layout().size();
+  const auto file = od.final_path("checkpoint.bin");
   if (from && from->y.size() != size)
-    throw cases::CaseError({{od.final_path("checkpoint.bin").string(), "",
-                             "the checkpoint's state does not fit the case's grid"}});
+    throw cases::CaseError(
+        {{file.string(), "", "the checkpoint's state does not fit the case's grid"}});
+  // A checkpoint of a case that differs in kExtensionKeys: the run is extended.
+  Extension ext;
+  if (from) {
+    const auto old = stored_case == case_text ? c : cases::parse_case(stored_case, file, c.name());
+    if (!cases::differing_keys(old, c).empty()) {
+      const auto unit = c.get_string("hydro.end.unit");
+      const double at_collisions = from->y[p.rhs->layout().clock()];
+      const double done = unit == "collisions" ? at_collisions
+                          : unit == "tau"      ? from->tau
+                                               : p.rhs->frame().time(from->tau);
+      check_extension(c, old, "hydro.end.value",
+                      unit == "collisions" ? "C" : (unit == "tau" ? "tau" : "t"), done,
+                      from->snapshots.size(), at_collisions);
+      ext.from_end = old.get_float("hydro.end.value");
+      // An end in tau or time shortened the last step to land on it; one in collisions did
+      // not (the run stops after the step that passes it).
+      ext.cut_short = unit != "collisions" && done >= ext.from_end * (1 - 1e-12);
+    }
+  }
   std::vector<double> y;  // the initial state, unless the run continues a checkpoint
   if (!from) hydro::set_initial_state(p.rhs->grid(), p.initial, y);
   auto stepper = hydro::make_time_stepper(p.stepper, size);
@@ -223,17 +257,24 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
                       fraction);
     };
   }
+  const bool exact = stepper->resumes_exactly() && !ext.cut_short;
   if (from && !opts.quiet)
-    fmt::print(stderr, "hydro {}: resuming at C = {:.6g}, tau = {:.6g} after {} steps{}\n",
+    fmt::print(stderr, "hydro {}: resuming at C = {:.6g}, tau = {:.6g} after {} steps{}{}\n",
                c.name(), from->y[p.rhs->layout().clock()], from->tau, from->step,
-               stepper->resumes_exactly() ? ""
-                                          : " (the ARKODE integrator starts afresh: from here "
-                                            "the run differs from an uninterrupted one by about "
-                                            "the integration error, amplified by the flow)");
+               std::isnan(ext.from_end)
+                   ? std::string()
+                   : fmt::format(", extending the run from hydro.end.value = {} to {}",
+                                 ext.from_end, c.get_float("hydro.end.value")),
+               !stepper->resumes_exactly()
+                   ? " (the ARKODE integrator starts afresh: from here the run differs from an "
+                     "uninterrupted one by about the integration error, amplified by the flow)"
+               : ext.cut_short ? " (not bit for bit an uninterrupted run to the new end: the "
+                                 "old end shortened the last step)"
+                               : "");
   const hydro::RunResult r =
       hydro::run(*p.rhs, *stepper, y, p.settings, hooks, from ? &*from : nullptr);
   progress.finish();
-  write_hydro_outputs(c, opts, od, p, r, from ? &*from : nullptr, stepper->resumes_exactly());
+  write_hydro_outputs(c, opts, od, p, r, from ? &*from : nullptr, exact, ext.from_end);
   if (!opts.quiet) {
     const auto& f = r.series.back();
     fmt::print(
@@ -250,7 +291,8 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
 
 void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
                          const io::OutputDir& od, const HydroProblem& p, const hydro::RunResult& r,
-                         const hydro::RunCheckpoint* resumed_from, bool resumed_exactly) {
+                         const hydro::RunCheckpoint* resumed_from, bool resumed_exactly,
+                         double extended_from_end) {
   const auto& g = p.rhs->grid();
   const auto& s = r.series;
   const double e0 = s.front().energy_hcs;
@@ -279,9 +321,11 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
                      {"error_test_failures", r.failed_steps}};
   for (const auto& [name, value] : r.stepper_counters) j["integrator"][name] = value;
   j["wall_time_s"] = r.wall_seconds;  // all parts of a resumed run
-  if (resumed_from)
+  if (resumed_from) {
     j["resumed"] = {
         {"at_tau", resumed_from->tau}, {"at_step", resumed_from->step}, {"exact", resumed_exactly}};
+    if (!std::isnan(extended_from_end)) j["resumed"]["extended_from_end"] = extended_from_end;
+  }
   const auto& f = s.back();
   j["final"] = {{"tau", f.tau},
                 {"collisions", f.collisions},
@@ -401,6 +445,9 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
     x += "  </Grid>\n </Domain>\n</Xdmf>\n";
     od.write_text("fields.xdmf", x);
   }
+  // A resumed run's case (an extended run's: the new one) replaces case.toml, before
+  // summary.json (written last: a completed run is one whose case.toml and summary.json say so).
+  if (resumed_from) od.write_text("case.toml", c.to_toml());
   od.write_text("summary.json", j.dump(2) + "\n");
 }
 

@@ -155,8 +155,7 @@ void read_checkpoint(const std::filesystem::path& file, const cases::CaseDocumen
 // summary.json's "resumed" for a run of case c resumed from a checkpoint (`file`) made with
 // the case `stored`, whose outputs so far are rs: where it resumed, and whether it repeats
 // the uninterrupted run of c exactly. If the two cases differ (then only in kExtensionKeys),
-// the run is extended: c's end and snapshots are checked against what the checkpoint has
-// done (CaseError for what can no longer be done).
+// the run is extended (check_extension: CaseError for what can no longer be done).
 nlohmann::json resume_record(const cases::CaseDocument& c, const std::string& stored,
                              const RunnerState& rs, const std::filesystem::path& file) {
   const Row& at = rs.rows.back();
@@ -168,35 +167,10 @@ nlohmann::json resume_record(const cases::CaseDocument& c, const std::string& st
     return j;
   }
   const bool by_collisions = c.get_string("md.end.unit") == "collisions";
-  const double old_end = old.get_float("md.end.value"), end = c.get_float("md.end.value");
+  const double old_end = old.get_float("md.end.value");
   const double done = by_collisions ? at.collisions : at.time;
-  std::vector<cases::Diagnostic> d;
-  if (end < done)
-    d.push_back(c.problem("md.end.value",
-                          fmt::format("{} is before the checkpoint, at {} = {}: --resume can "
-                                      "extend a run, not shorten it",
-                                      end, by_collisions ? "C" : "t", done)));
-  const auto was = old.get_float_array("output.snapshots");
-  const auto now = c.get_float_array("output.snapshots");
-  const auto taken = static_cast<std::ptrdiff_t>(rs.snapshots.size());
-  if (static_cast<std::ptrdiff_t>(now.size()) < taken ||
-      !std::equal(was.begin(), was.begin() + taken, now.begin())) {
-    d.push_back(c.problem(
-        "output.snapshots",
-        fmt::format("the checkpoint has taken the snapshots at C = [{}]: the list must begin "
-                    "with them",
-                    fmt::join(was.begin(), was.begin() + taken, ", "))));
-  } else {
-    for (auto k = now.begin() + taken; k != now.end(); ++k)
-      if (*k <= at.collisions) {
-        d.push_back(c.problem("output.snapshots",
-                              fmt::format("C = {} is not after the checkpoint's C = {}: that "
-                                          "snapshot can no longer be taken",
-                                          *k, at.collisions)));
-        break;
-      }
-  }
-  if (!d.empty()) throw cases::CaseError(d);
+  check_extension(c, old, "md.end.value", by_collisions ? "C" : "t", done, rs.snapshots.size(),
+                  at.collisions);
   // The run of c resynchronises where the old run did, except at the old end when that
   // cut a chunk of md.series_interval short (an end by time always does).
   const double q = old_end / c.get_float("md.series_interval");

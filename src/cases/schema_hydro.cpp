@@ -144,8 +144,9 @@ void add_hydro_schema(Schema& s) {
                .when = {hydro}});
   k.push_back({.path = "hydro.checkpoint_minutes",
                .type = ValueType::kFloat,
-               .description = "wall-clock minutes between checkpoints (0: only when interrupted); "
-                              "viscogas run CASE --resume DIR continues",
+               .description = "wall-clock minutes between checkpoints; one is also written at "
+                              "the end and when interrupted (0: only those); viscogas run CASE "
+                              "--resume DIR continues",
                .default_toml = "10.0",
                .min = 0.0,
                .when = {hydro}});

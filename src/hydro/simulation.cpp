@@ -138,6 +138,8 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
   } catch (const std::exception& e) {
     r.status = std::string("failed: ") + e.what();
   }
+  // A completed run hands out its last checkpoint too: from it, it can be extended.
+  if (r.status == "completed" && hooks.checkpoint) checkpoint();
   if (r.series.back().tau != tau) r.series.push_back(diagnose(rhs, tau, y, s.mode_indices));
   r.steps = stepper.steps();
   r.restarts = stepper.restarts();

@@ -6,6 +6,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <viscogas/app/run.hpp>
 #include <viscogas/hydro/initial.hpp>
 #include <viscogas/io/output_dir.hpp>
@@ -138,4 +140,54 @@ TEST_CASE("hydro run with an ARKODE stepper continued from its checkpoint agrees
     CHECK(std::abs(b - a) < 100 * 1e-8 * std::abs(a));
     CHECK(p.rest.series.back().tau == p.whole.series.back().tau);
   }
+}
+
+TEST_CASE("hydro run extended by --resume with a later end repeats the longer run's steps",
+          "[unit]") {
+  const fs::path a = fs::temp_directory_path() / "viscogas-test-hydro-extend-a";
+  const fs::path b = fs::temp_directory_path() / "viscogas-test-hydro-extend-b";
+  fs::remove_all(a);
+  fs::remove_all(b);
+  auto paper = [](const char* unit, const char* end, const char* snapshots) {
+    return cases::load_case(
+        "prl2004-hd",
+        {"hydro.nx=12", "hydro.ny=12", std::string("hydro.end.unit=\"") + unit + "\"",
+         std::string("hydro.end.value=") + end, std::string("output.snapshots=") + snapshots});
+  };
+  auto summary = [](const fs::path& dir) {
+    std::ifstream i(dir / "summary.json");
+    return nlohmann::json::parse(i);
+  };
+  // An end in collisions: the run stops after the step that passes it, so the extension
+  // continues with the longer run's own steps (ssp_rk3), with a snapshot added.
+  app::run_case(paper("collisions", "300.0", "[0.0, 50.0]"), {a, false, true, "test"});
+  REQUIRE(fs::exists(a / "checkpoint.bin"));  // a completed run leaves its last checkpoint
+  const auto longer = paper("collisions", "600.0", "[0.0, 50.0, 500.0]");
+  app::run_case(longer, {b, false, true, "test"});
+  app::RunOptions resume{{}, false, true, "test"};
+  resume.resume_dir = a;
+  app::run_case(longer, resume);
+  const auto ja = summary(a), jb = summary(b);
+  CHECK(ja["final"] == jb["final"]);
+  CHECK(ja["integrator"]["steps"] == jb["integrator"]["steps"]);
+  CHECK(ja["milestones_collisions"] == jb["milestones_collisions"]);
+  CHECK(ja["snapshots"].size() == 3);
+  CHECK(ja["resumed"]["extended_from_end"] == 300.0);
+  CHECK(ja["resumed"]["exact"] == true);
+  // Refused: an earlier end; another grid.
+  CHECK_THROWS_WITH(app::run_case(paper("collisions", "500.0", "[0.0, 50.0, 500.0]"), resume),
+                    Catch::Contains("hydro.end.value: 500 is before the checkpoint, at C = 601.4"));
+  auto other =
+      cases::load_case("prl2004-hd", {"hydro.nx=16", "hydro.ny=12", "hydro.end.value=900.0",
+                                      "output.snapshots=[0.0, 50.0, 500.0]"});
+  CHECK_THROWS_WITH(app::run_case(other, resume), Catch::Contains("(hydro.nx differs)"));
+  // An end in tau shortens the last step to land on it: extended from there, the steps are
+  // no longer the longer run's, and the run says so.
+  fs::remove_all(a);
+  app::run_case(paper("tau", "300.0", "[0.0]"), {a, false, true, "test"});
+  app::run_case(paper("tau", "600.0", "[0.0]"), resume);
+  CHECK(summary(a)["resumed"]["exact"] == false);
+  CHECK(summary(a)["final"]["tau"] == 600.0);
+  fs::remove_all(a);
+  fs::remove_all(b);
 }

@@ -1,5 +1,6 @@
 #pragma once
 // Running a validated case: dispatch on `module`, provenance, output files.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -42,6 +43,16 @@ std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&ma
                               const std::vector<std::string>& may_differ = {},
                               std::string* stored_case = nullptr, const char* older = nullptr,
                               bool* is_older = nullptr);
+// Extending a run (docs/outputs.md): a run of case c resumed from a checkpoint made with case
+// `old`, which differs from c in extension keys only (open_checkpoint made sure). Checks c
+// against what the checkpoint has done: c's end (`end_key`) must not be before the
+// checkpoint (`done`, in the end's unit, which `unit` names: "C", "tau", "t"); c's
+// output.snapshots must begin with the `taken` snapshots of old's list and ask for the
+// others after the checkpoint's collision count `at_collisions`. CaseError naming the key if
+// not.
+void check_extension(const cases::CaseDocument& c, const cases::CaseDocument& old,
+                     const std::string& end_key, const std::string& unit, double done,
+                     std::size_t taken, double at_collisions);
 // Its counterpart: writes DIR/checkpoint.bin atomically (the partial file renamed when
 // whole), the header that open_checkpoint checks, then what `body` writes.
 void save_checkpoint(const io::OutputDir& od, const char (&magic)[8], const std::string& case_text,
@@ -86,17 +97,21 @@ struct HydroProblem {
   hydro::StepperOptions stepper;
   hydro::RunSettings settings;
 };
-// resumed_from: the checkpoint the run continued, if any (summary.json says so).
+// resumed_from: the checkpoint the run continued, if any (summary.json says so);
+// extended_from_end: its case's hydro.end.value if the run extended it (NaN: not extended).
 void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
                          const io::OutputDir& od, const HydroProblem& p, const hydro::RunResult& r,
                          const hydro::RunCheckpoint* resumed_from = nullptr,
-                         bool resumed_exactly = true);
+                         bool resumed_exactly = true, double extended_from_end = NAN);
 // DIR/checkpoint.bin of a hydro run (format private to run_hydro.cpp), written atomically;
-// reading it checks that it was made with the same resolved case (CaseError if not, or if it
-// is missing or damaged).
+// reading it checks that it was made with the same resolved case c, or one that differs only
+// in the keys a run may be extended in (hydro.end.value, hydro.checkpoint_minutes,
+// output.snapshots; CaseError if not, or if it is missing or damaged). `stored_case`, if
+// given, receives the checkpoint's resolved case.
 void write_hydro_checkpoint(const io::OutputDir& od, const std::string& case_text,
                             const hydro::RunCheckpoint& k);
 hydro::RunCheckpoint read_hydro_checkpoint(const std::filesystem::path& dir,
-                                           const cases::CaseDocument& c);
+                                           const cases::CaseDocument& c,
+                                           std::string* stored_case = nullptr);
 
 }  // namespace viscogas::app

@@ -71,7 +71,8 @@ struct RunCheckpoint {
 struct RunHooks {
   std::function<bool()> should_stop;  // checked every step; a stop hands out a checkpoint
   // Checkpoints: checkpoint_due is asked before every step (it must be cheap); when it says
-  // yes, and when the run stops on request, checkpoint gets the run as it stands.
+  // yes, when the run stops on request and when it completes, checkpoint gets the run as it
+  // stands.
   std::function<bool()> checkpoint_due;
   std::function<void(const RunCheckpoint&)> checkpoint;
   // Progress reports: progress_due is asked after every step (it must be cheap); when it says
