@@ -28,6 +28,16 @@ std::vector<double> read_dataset(const fs::path& file, const std::string& path) 
 std::vector<double> read_series(const fs::path& file, const char* name) {
   return read_dataset(file, std::string("/series/") + name);
 }
+// The time series of the runs in directories a and b are the same, every double.
+void check_same_series(const fs::path& a, const fs::path& b) {
+  for (const char* name : {"E", "collisions", "time", "pressure", "kurtosis"}) {
+    INFO(name);
+    const auto x = read_series(a / "results.h5", name), y = read_series(b / "results.h5", name);
+    REQUIRE(x.size() == y.size());
+    for (std::size_t i = 0; i < x.size(); ++i)
+      CHECK((x[i] == y[i] || (std::isnan(x[i]) && std::isnan(y[i]))));
+  }
+}
 }  // namespace
 
 TEST_CASE("md run resumed from a checkpoint reproduces the uninterrupted run exactly", "[md]") {
@@ -47,13 +57,7 @@ TEST_CASE("md run resumed from a checkpoint reproduces the uninterrupted run exa
   app::RunOptions resume{{}, false, true, "test"};
   resume.resume_dir = b;
   app::run_case(c, resume);
-  for (const char* name : {"E", "collisions", "time", "pressure", "kurtosis"}) {
-    INFO(name);
-    const auto x = read_series(a / "results.h5", name), y = read_series(b / "results.h5", name);
-    REQUIRE(x.size() == y.size());
-    for (std::size_t i = 0; i < x.size(); ++i)
-      CHECK((x[i] == y[i] || (std::isnan(x[i]) && std::isnan(y[i]))));
-  }
+  check_same_series(a, b);
   std::ifstream ia(a / "summary.json"), ib(b / "summary.json");
   const auto ja = nlohmann::json::parse(ia), jb = nlohmann::json::parse(ib);
   CHECK(ja["final"] == jb["final"]);
@@ -95,13 +99,7 @@ TEST_CASE("md run extended by --resume with a later end repeats the longer run e
   app::RunOptions resume{{}, false, true, "test"};
   resume.resume_dir = a;
   app::run_case(longer, resume);
-  for (const char* name : {"E", "collisions", "time", "pressure", "kurtosis"}) {
-    INFO(name);
-    const auto x = read_series(a / "results.h5", name), y = read_series(b / "results.h5", name);
-    REQUIRE(x.size() == y.size());
-    for (std::size_t i = 0; i < x.size(); ++i)
-      CHECK((x[i] == y[i] || (std::isnan(x[i]) && std::isnan(y[i]))));
-  }
+  check_same_series(a, b);
   CHECK(read_dataset(a / "results.h5", "/snapshots/002/x") ==
         read_dataset(b / "results.h5", "/snapshots/002/x"));
   auto summary = [](const fs::path& dir) {
