@@ -101,7 +101,8 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet", quiet, "no progress or report on stderr");
   std::string resume;
   run->add_option("--resume", resume,
-                  "md, hydro: continue the run whose checkpoint is in DIR (same case and --set)");
+                  "md, hydro: continue the run whose checkpoint is in DIR (same case and --set; "
+                  "a later end extends a completed run)");
 
   try {
     app.parse(argc, argv);
