@@ -96,13 +96,16 @@ int main(int argc, char** argv) {
   check->add_option("CASE", case_name, "case name (in cases/) or path to a .toml file");
   check->add_flag("--all", all, "validate every case in cases/");
   run->add_option("CASE", case_name, "case name (in cases/) or path to a .toml file")->required();
-  run->add_option("--out", out_dir, "output directory (default out/<case>)");
-  run->add_flag("--force", force, "replace an existing output directory");
+  auto* out_option = run->add_option("--out", out_dir, "output directory (default out/<case>)");
+  auto* force_option = run->add_flag("--force", force, "replace an existing output directory");
   run->add_flag("--quiet", quiet, "no progress or report on stderr");
   std::string resume;
+  // (A resumed run writes into DIR, its own directory: --out and --force would be ignored.)
   run->add_option("--resume", resume,
                   "md, hydro: continue the run whose checkpoint is in DIR (same case and --set; "
-                  "a later end extends a completed run)");
+                  "a later end extends a completed run)")
+      ->excludes(out_option)
+      ->excludes(force_option);
 
   try {
     app.parse(argc, argv);

@@ -43,6 +43,8 @@ expect 2 "exists and is not empty; pass --force" -- "$bin" run linear-shear --ou
 expect 0 "results in $tmp/nh/ (summary.json, case.toml)" -- "$bin" run linear-shear --set output.hdf5=false --set linear.samples=11 --set linear.tau_end=10.0 --out "$tmp/nh"
 expect 0 "" -- "$bin" run linear-shear --quiet --force --set linear.samples=11 --set linear.tau_end=10.0 --out "$tmp/r"
 expect 2 "--resume is for md and hydro runs" -- "$bin" run linear-shear --resume "$tmp/r"
+expect 2 "--out excludes --resume" -- "$bin" run md-quick --resume "$tmp/r" --out "$tmp/o"
+expect 2 "--force excludes --resume" -- "$bin" run md-quick --resume "$tmp/r" --force
 expect 2 "no checkpoint to resume from" -- "$bin" run md-elastic --resume "$tmp/r"
 expect 0 "collisions/s" -- "$bin" bench md --quick
 also "memory before: dependent loads"
