@@ -73,9 +73,9 @@ std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&ma
   return i;
 }
 
-void check_extension(const cases::CaseDocument& c, const cases::CaseDocument& old,
-                     const std::string& end_key, const std::string& unit, double done,
-                     std::size_t taken, double at_collisions) {
+std::string check_extension(const cases::CaseDocument& c, const cases::CaseDocument& old,
+                            const std::string& end_key, const std::string& unit, double done,
+                            std::size_t taken, double at_collisions) {
   std::vector<cases::Diagnostic> d;
   const double end = c.get_float(end_key);
   if (end < done)
@@ -101,6 +101,13 @@ void check_extension(const cases::CaseDocument& c, const cases::CaseDocument& ol
                                         *early, at_collisions)));
   }
   if (!d.empty()) throw cases::CaseError(d);
+  std::vector<std::string> others = cases::differing_keys(old, c);
+  std::erase(others, end_key);
+  const double old_end = old.get_float(end_key);
+  return (end != old_end
+              ? fmt::format(", extending the run from {} = {} to {}", end_key, old_end, end)
+              : std::string()) +
+         (others.empty() ? std::string() : fmt::format(", with a new {}", fmt::join(others, ", ")));
 }
 
 void save_checkpoint(const io::OutputDir& od, const char (&magic)[8], const std::string& case_text,

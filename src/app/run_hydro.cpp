@@ -202,6 +202,7 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
         {{file.string(), "", "the checkpoint's state does not fit the case's grid"}});
   // A checkpoint of a case that differs in kExtensionKeys: the run is extended.
   Extension ext;
+  std::string change;  // what the extension changes, for the report on stderr
   if (from) {
     const auto old = stored_case == case_text ? c : cases::parse_case(stored_case, file, c.name());
     if (!cases::differing_keys(old, c).empty()) {
@@ -210,13 +211,14 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
       const double done = unit == "collisions" ? at_collisions
                           : unit == "tau"      ? from->tau
                                                : p.rhs->frame().time(from->tau);
-      check_extension(c, old, "hydro.end.value",
-                      unit == "collisions" ? "C" : (unit == "tau" ? "tau" : "t"), done,
-                      from->snapshots.size(), at_collisions);
+      change = check_extension(c, old, "hydro.end.value",
+                               unit == "collisions" ? "C" : (unit == "tau" ? "tau" : "t"), done,
+                               from->snapshots.size(), at_collisions);
       ext.from_end = old.get_float("hydro.end.value");
-      // An end in tau or time shortened the last step to land on it; one in collisions did
-      // not (the run stops after the step that passes it).
-      ext.cut_short = unit != "collisions" && done >= ext.from_end * (1 - 1e-12);
+      // An end in tau or time shortened the last step to land on it (which matters if the
+      // run goes on); one in collisions did not (the run stops after the step that passes it).
+      ext.cut_short = unit != "collisions" && done >= ext.from_end * (1 - 1e-12) &&
+                      c.get_float("hydro.end.value") != ext.from_end;
     }
   }
   std::vector<double> y;  // the initial state, unless the run continues a checkpoint
@@ -260,11 +262,7 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
   const bool exact = stepper->resumes_exactly() && !ext.cut_short;
   if (from && !opts.quiet)
     fmt::print(stderr, "hydro {}: resuming at C = {:.6g}, tau = {:.6g} after {} steps{}{}\n",
-               c.name(), from->y[p.rhs->layout().clock()], from->tau, from->step,
-               std::isnan(ext.from_end)
-                   ? std::string()
-                   : fmt::format(", extending the run from hydro.end.value = {} to {}",
-                                 ext.from_end, c.get_float("hydro.end.value")),
+               c.name(), from->y[p.rhs->layout().clock()], from->tau, from->step, change,
                !stepper->resumes_exactly()
                    ? " (the ARKODE integrator starts afresh: from here the run differs from an "
                      "uninterrupted one by about the integration error, amplified by the flow)"

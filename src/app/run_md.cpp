@@ -169,14 +169,16 @@ nlohmann::json resume_record(const cases::CaseDocument& c, const std::string& st
   const bool by_collisions = c.get_string("md.end.unit") == "collisions";
   const double old_end = old.get_float("md.end.value");
   const double done = by_collisions ? at.collisions : at.time;
-  check_extension(c, old, "md.end.value", by_collisions ? "C" : "t", done, rs.snapshots.size(),
-                  at.collisions);
+  const std::string change = check_extension(c, old, "md.end.value", by_collisions ? "C" : "t",
+                                             done, rs.snapshots.size(), at.collisions);
   // The run of c resynchronises where the old run did, except at the old end when that
-  // cut a chunk of md.series_interval short (an end by time always does).
+  // cut a chunk of md.series_interval short (an end by time always does) and c goes on.
   const double q = old_end / c.get_float("md.series_interval");
   const bool at_old_end = done >= old_end * (1 - 1e-12);
   j["extended_from_end"] = old_end;
-  j["exact"] = !at_old_end || (by_collisions && std::abs(q - std::round(q)) < 1e-9);
+  j["exact"] = !at_old_end || c.get_float("md.end.value") == old_end ||
+               (by_collisions && std::abs(q - std::round(q)) < 1e-9);
+  j["change"] = change;  // for the report on stderr (not written to summary.json)
   return j;
 }
 
@@ -223,12 +225,12 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
                  resumed["at_collisions"].get<double>(),
                  !resumed.contains("extended_from_end")
                      ? std::string()
-                     : fmt::format(", extending the run from md.end.value = {} to {} ({})",
-                                   resumed["extended_from_end"].get<double>(), end,
+                     : fmt::format("{} ({})", resumed["change"].get<std::string>(),
                                    resumed["exact"].get<bool>()
-                                       ? "the same as an uninterrupted run to the new end"
+                                       ? "the same as an uninterrupted run of the new case"
                                        : "not bit for bit an uninterrupted run to the new end: "
                                          "the old end cut a series interval short"));
+    resumed.erase("change");
   } else {
     engine = std::make_unique<md::Engine>(
         L, gas.sigma, gas.mass, *model,

@@ -118,6 +118,14 @@ TEST_CASE("md run extended by --resume with a later end repeats the longer run e
   app::run_case(longer, resume);
   CHECK(fs::last_write_time(a / "summary.json") == written);
 
+  // Only the checkpoint schedule changed, at the end already: nothing more to run, and the
+  // run (its trajectory that of the case's) is exact.
+  app::run_case(cases::load_case("md-quick", {"gas.N=1000", "md.end.value=500.0",
+                                              "output.snapshots=[0.0, 250.0, 400.0]",
+                                              "md.checkpoint_interval=50.0"}),
+                resume);
+  CHECK(summary(a)["resumed"]["exact"] == true);
+  CHECK(summary(a)["final"] == summary(b)["final"]);
   // What can no longer be done is refused, naming the key: an earlier end, a snapshot taken
   // left out, a new one before the checkpoint (at C = 500).
   CHECK_THROWS_WITH(app::run_case(md_quick("450.0", "[0.0, 250.0, 400.0]"), resume),

@@ -82,7 +82,7 @@ also "(the 2 measurements above, without setup and probes)"
 expect 2 "no checkpoint to resume from" -- "$bin" bench md --checkpoint "$tmp/r"
 # A completed md run resumed with a later end is extended; other changes are refused.
 cp -r "$tmp/m" "$tmp/mx"
-expect 0 "resuming at C = 20, extending the run from md.end.value = 20 to 30 (the same as an uninterrupted run to the new end)" -- "$bin" run md-quick --set gas.N=1000 --set md.end.value=30.0 --set md.checkpoint_interval=10.0 --resume "$tmp/mx"
+expect 0 "resuming at C = 20, extending the run from md.end.value = 20 to 30 (the same as an uninterrupted run of the new case)" -- "$bin" run md-quick --set gas.N=1000 --set md.end.value=30.0 --set md.checkpoint_interval=10.0 --resume "$tmp/mx"
 expect 2 "md.end.value: 25 is before the checkpoint, at C = 30: --resume can extend a run, not shorten it" -- "$bin" run md-quick --set gas.N=1000 --set md.end.value=25.0 --set md.checkpoint_interval=10.0 --resume "$tmp/mx"
 expect 2 "(seed differs); resume with the same case and --set options" -- "$bin" run md-quick --set gas.N=1000 --set seed=7 --set md.end.value=40.0 --resume "$tmp/mx"
 also "to extend the run, change only md.end.value, md.checkpoint_interval, output.snapshots"

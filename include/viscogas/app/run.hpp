@@ -49,10 +49,11 @@ std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&ma
 // checkpoint (`done`, in the end's unit, which `unit` names: "C", "tau", "t"); c's
 // output.snapshots must begin with the `taken` snapshots of old's list and ask for the
 // others after the checkpoint's collision count `at_collisions`. CaseError naming the key if
-// not.
-void check_extension(const cases::CaseDocument& c, const cases::CaseDocument& old,
-                     const std::string& end_key, const std::string& unit, double done,
-                     std::size_t taken, double at_collisions);
+// not. Returns what the run changes, for its report on stderr: ", extending the run from
+// <end_key> = A to B" and/or ", with a new <other keys>".
+std::string check_extension(const cases::CaseDocument& c, const cases::CaseDocument& old,
+                            const std::string& end_key, const std::string& unit, double done,
+                            std::size_t taken, double at_collisions);
 // Its counterpart: writes DIR/checkpoint.bin atomically (the partial file renamed when
 // whole), the header that open_checkpoint checks, then what `body` writes.
 void save_checkpoint(const io::OutputDir& od, const char (&magic)[8], const std::string& case_text,
