@@ -33,8 +33,9 @@ void write_provenance(io::Hdf5File& h5, const cases::CaseDocument& c, const RunO
 
 std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&magic)[8],
                               const std::string& kind, const cases::CaseDocument& c,
-                              const std::vector<std::string>& may_differ, std::string* stored_case,
-                              const char* older, bool* is_older) {
+                              const std::vector<std::string>& may_differ,
+                              std::optional<cases::CaseDocument>* extends, const char* older,
+                              bool* is_older) {
   std::ifstream i(file, std::ios::binary);
   if (!i) throw cases::CaseError({{file.string(), "", "no checkpoint to resume from"}});
   char word[8];
@@ -43,16 +44,19 @@ std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&ma
   if (!i || (std::memcmp(word, magic, 8) != 0 && !old_format))
     throw cases::CaseError({{file.string(), "", "not a viscogas " + kind + " checkpoint"}});
   if (is_older) *is_older = old_format;
-  std::string stored = io::get_string(i);
+  if (extends) extends->reset();
+  const std::string stored = io::get_string(i);
   if (stored != c.to_toml()) {
     // Which keys differ (the texts may also differ only in form, between versions).
-    std::vector<std::string> differ;
-    bool readable = true;
+    std::optional<cases::CaseDocument> old;
     try {
-      differ = cases::differing_keys(cases::parse_case(stored, file.string(), c.name()), c);
+      old = cases::parse_case(stored, file.string(), c.name());
     } catch (const cases::CaseError&) {
-      readable = false;
     }
+    const bool readable = old.has_value();
+    std::vector<std::string> differ;
+    if (old) differ = cases::differing_keys(*old, c);
+    if (extends && !differ.empty()) *extends = old;
     std::erase_if(differ, [&](const std::string& k) {
       return std::find(may_differ.begin(), may_differ.end(), k) != may_differ.end();
     });
@@ -69,7 +73,6 @@ std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&ma
                                            : fmt::format("; to extend the run, change only {}",
                                                          fmt::join(may_differ, ", ")))}});
   }
-  if (stored_case) *stored_case = std::move(stored);
   return i;
 }
 

@@ -96,9 +96,10 @@ void write_hydro_checkpoint(const io::OutputDir& od, const std::string& case_tex
 }
 
 hydro::RunCheckpoint read_hydro_checkpoint(const std::filesystem::path& dir,
-                                           const cases::CaseDocument& c, std::string* stored_case) {
+                                           const cases::CaseDocument& c,
+                                           std::optional<cases::CaseDocument>* extends) {
   const auto file = dir / "checkpoint.bin";
-  std::ifstream i = open_checkpoint(file, kMagic, "hydro", c, kExtensionKeys, stored_case);
+  std::ifstream i = open_checkpoint(file, kMagic, "hydro", c, kExtensionKeys, extends);
   hydro::RunCheckpoint k;
   get(i, k.tau), get(i, k.step), get(i, k.rhs_evaluations), get(i, k.wall_seconds);
   get_vec(i, k.y);
@@ -193,33 +194,29 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
   HydroProblem p(c);
   const std::string case_text = c.to_toml();
   std::optional<hydro::RunCheckpoint> from;
-  std::string stored_case;
-  if (!opts.resume_dir.empty()) from = read_hydro_checkpoint(od.path(), c, &stored_case);
+  std::optional<cases::CaseDocument> extends;  // the checkpoint's case, if the run extends it
+  if (!opts.resume_dir.empty()) from = read_hydro_checkpoint(od.path(), c, &extends);
   const std::size_t size = p.rhs->layout().size();
-  const auto file = od.final_path("checkpoint.bin");
   if (from && from->y.size() != size)
-    throw cases::CaseError(
-        {{file.string(), "", "the checkpoint's state does not fit the case's grid"}});
+    throw cases::CaseError({{od.final_path("checkpoint.bin").string(), "",
+                             "the checkpoint's state does not fit the case's grid"}});
   // A checkpoint of a case that differs in kExtensionKeys: the run is extended.
   Extension ext;
   std::string change;  // what the extension changes, for the report on stderr
-  if (from) {
-    const auto old = stored_case == case_text ? c : cases::parse_case(stored_case, file, c.name());
-    if (!cases::differing_keys(old, c).empty()) {
-      const auto unit = c.get_string("hydro.end.unit");
-      const double at_collisions = from->y[p.rhs->layout().clock()];
-      const double done = unit == "collisions" ? at_collisions
-                          : unit == "tau"      ? from->tau
-                                               : p.rhs->frame().time(from->tau);
-      change = check_extension(c, old, "hydro.end.value",
-                               unit == "collisions" ? "C" : (unit == "tau" ? "tau" : "t"), done,
-                               from->snapshots.size(), at_collisions);
-      ext.from_end = old.get_float("hydro.end.value");
-      // An end in tau or time shortened the last step to land on it (which matters if the
-      // run goes on); one in collisions did not (the run stops after the step that passes it).
-      ext.cut_short = unit != "collisions" && done >= ext.from_end * (1 - 1e-12) &&
-                      c.get_float("hydro.end.value") != ext.from_end;
-    }
+  if (extends) {
+    const auto unit = c.get_string("hydro.end.unit");
+    const double at_collisions = from->y[p.rhs->layout().clock()];
+    const double done = unit == "collisions" ? at_collisions
+                        : unit == "tau"      ? from->tau
+                                             : p.rhs->frame().time(from->tau);
+    change = check_extension(c, *extends, "hydro.end.value",
+                             unit == "collisions" ? "C" : (unit == "tau" ? "tau" : "t"), done,
+                             from->snapshots.size(), at_collisions);
+    ext.from_end = extends->get_float("hydro.end.value");
+    // An end in tau or time shortened the last step to land on it (which matters if the
+    // run goes on); one in collisions did not (the run stops after the step that passes it).
+    ext.cut_short = unit != "collisions" && done >= ext.from_end * (1 - 1e-12) &&
+                    c.get_float("hydro.end.value") != ext.from_end;
   }
   std::vector<double> y;  // the initial state, unless the run continues a checkpoint
   if (!from) hydro::set_initial_state(p.rhs->grid(), p.initial, y);

@@ -119,13 +119,13 @@ void write_checkpoint(const io::OutputDir& od, const std::string& case_text,
   });
 }
 
-// `stored_case`, if given, receives the checkpoint's resolved case (it may differ from c in
-// kExtensionKeys).
+// `extends`: as for open_checkpoint (the checkpoint's case, if the run extends it).
 void read_checkpoint(const std::filesystem::path& file, const cases::CaseDocument& c,
-                     md::EngineState& e, RunnerState& r, std::string* stored_case = nullptr) {
+                     md::EngineState& e, RunnerState& r,
+                     std::optional<cases::CaseDocument>* extends = nullptr) {
   bool format3 = false;
   std::ifstream i =
-      open_checkpoint(file, kMagic, "md", c, kExtensionKeys, stored_case, kMagicFormat3, &format3);
+      open_checkpoint(file, kMagic, "md", c, kExtensionKeys, extends, kMagicFormat3, &format3);
   get_vec(i, e.disks);
   get_vec(i, e.counts);
   get(i, e.scale), get(i, e.time_before), get(i, e.energy_ref), get(i, e.stats);
@@ -152,24 +152,24 @@ void read_checkpoint(const std::filesystem::path& file, const cases::CaseDocumen
   if (r.rows.empty()) throw cases::CaseError({{file.string(), "", "checkpoint without a row"}});
 }
 
-// summary.json's "resumed" for a run of case c resumed from a checkpoint (`file`) made with
-// the case `stored`, whose outputs so far are rs: where it resumed, and whether it repeats
-// the uninterrupted run of c exactly. If the two cases differ (then only in kExtensionKeys),
-// the run is extended (check_extension: CaseError for what can no longer be done).
-nlohmann::json resume_record(const cases::CaseDocument& c, const std::string& stored,
-                             const RunnerState& rs, const std::filesystem::path& file) {
+// summary.json's "resumed" for a run of case c resumed from a checkpoint whose outputs so
+// far are rs: where it resumed, and whether it repeats the uninterrupted run of c exactly.
+// `extends`: the checkpoint's case if it differs from c (then only in kExtensionKeys: the
+// run is extended; check_extension: CaseError for what can no longer be done).
+nlohmann::json resume_record(const cases::CaseDocument& c,
+                             const std::optional<cases::CaseDocument>& extends,
+                             const RunnerState& rs) {
   const Row& at = rs.rows.back();
   nlohmann::json j = {{"at_collisions", at.collisions}, {"at_time", at.time}};
-  const auto old = stored == c.to_toml() ? c : cases::parse_case(stored, file.string(), c.name());
-  if (cases::differing_keys(old, c).empty()) {
+  if (!extends) {
     // Every checkpoint is taken where the run of its own case resynchronises.
     j["exact"] = true;
     return j;
   }
   const bool by_collisions = c.get_string("md.end.unit") == "collisions";
-  const double old_end = old.get_float("md.end.value");
+  const double old_end = extends->get_float("md.end.value");
   const double done = by_collisions ? at.collisions : at.time;
-  const std::string change = check_extension(c, old, "md.end.value", by_collisions ? "C" : "t",
+  const std::string change = check_extension(c, *extends, "md.end.value", by_collisions ? "C" : "t",
                                              done, rs.snapshots.size(), at.collisions);
   // The run of c resynchronises where the old run did, except at the old end when that
   // cut a chunk of md.series_interval short (an end by time always does) and c goes on.
@@ -215,10 +215,9 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
   nlohmann::json resumed;  // summary.json's "resumed" (null: not resumed)
   if (!opts.resume_dir.empty()) {
     md::EngineState st;
-    std::string stored_case;
-    const auto file = od.final_path("checkpoint.bin");
-    read_checkpoint(file, c, st, rs, &stored_case);
-    resumed = resume_record(c, stored_case, rs, file);
+    std::optional<cases::CaseDocument> extends;
+    read_checkpoint(od.final_path("checkpoint.bin"), c, st, rs, &extends);
+    resumed = resume_record(c, extends, rs);
     engine = std::make_unique<md::Engine>(L, gas.sigma, gas.mass, *model, st);
     if (!opts.quiet)
       fmt::print(stderr, "md {}: resuming at C = {:.6g}{}\n", c.name(),

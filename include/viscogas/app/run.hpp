@@ -5,6 +5,7 @@
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <viscogas/cases/case.hpp>
 #include <viscogas/hydro/initial.hpp>
@@ -35,14 +36,15 @@ void write_provenance(io::Hdf5File& h5, const cases::CaseDocument& c, const RunO
 // word must be `magic` (else "not a viscogas <kind> checkpoint"), and it must have been made
 // with the resolved case c, except for the keys in `may_differ` (md's extension keys).
 // CaseError if not (naming the keys that differ), or if there is no such file.
-// `stored_case`: if given, receives the checkpoint's resolved case (TOML text).
+// `extends`: if given, receives the checkpoint's case when its values differ from c's (then
+// only in may_differ: the run is extended), and is left empty when they do not.
 // `older`: the magic word of the previous format, which the caller still reads (nullptr:
 // none); *is_older then says whether the file has it.
 std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&magic)[8],
                               const std::string& kind, const cases::CaseDocument& c,
                               const std::vector<std::string>& may_differ = {},
-                              std::string* stored_case = nullptr, const char* older = nullptr,
-                              bool* is_older = nullptr);
+                              std::optional<cases::CaseDocument>* extends = nullptr,
+                              const char* older = nullptr, bool* is_older = nullptr);
 // Extending a run (docs/outputs.md): a run of case c resumed from a checkpoint made with case
 // `old`, which differs from c in extension keys only (open_checkpoint made sure). Checks c
 // against what the checkpoint has done: c's end (`end_key`) must not be before the
@@ -107,12 +109,12 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
 // DIR/checkpoint.bin of a hydro run (format private to run_hydro.cpp), written atomically;
 // reading it checks that it was made with the same resolved case c, or one that differs only
 // in the keys a run may be extended in (hydro.end.value, hydro.checkpoint_minutes,
-// output.snapshots; CaseError if not, or if it is missing or damaged). `stored_case`, if
-// given, receives the checkpoint's resolved case.
+// output.snapshots; CaseError if not, or if it is missing or damaged). `extends`: as for
+// open_checkpoint.
 void write_hydro_checkpoint(const io::OutputDir& od, const std::string& case_text,
                             const hydro::RunCheckpoint& k);
 hydro::RunCheckpoint read_hydro_checkpoint(const std::filesystem::path& dir,
                                            const cases::CaseDocument& c,
-                                           std::string* stored_case = nullptr);
+                                           std::optional<cases::CaseDocument>* extends = nullptr);
 
 }  // namespace viscogas::app
