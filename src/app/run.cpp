@@ -52,6 +52,7 @@ std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&ma
     try {
       old = cases::parse_case(stored, file.string(), c.name());
     } catch (const cases::CaseError&) {
+      // not a valid case of this version (a key renamed, say): refused below
     }
     const bool readable = old.has_value();
     std::vector<std::string> differ;
