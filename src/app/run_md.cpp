@@ -155,10 +155,11 @@ void read_checkpoint(const std::filesystem::path& file, const cases::CaseDocumen
 // summary.json's "resumed" for a run of case c resumed from a checkpoint whose outputs so
 // far are rs: where it resumed, and whether it repeats the uninterrupted run of c exactly.
 // `extends`: the checkpoint's case if it differs from c (then only in kExtensionKeys: the
-// run is extended; check_extension: CaseError for what can no longer be done).
+// run is extended; check_extension: CaseError for what can no longer be done, and `change`
+// receives what the extension changes, for the report on stderr).
 nlohmann::json resume_record(const cases::CaseDocument& c,
                              const std::optional<cases::CaseDocument>& extends,
-                             const RunnerState& rs) {
+                             const RunnerState& rs, std::string& change) {
   const Row& at = rs.rows.back();
   nlohmann::json j = {{"at_collisions", at.collisions}, {"at_time", at.time}};
   if (!extends) {
@@ -169,8 +170,8 @@ nlohmann::json resume_record(const cases::CaseDocument& c,
   const bool by_collisions = c.get_string("md.end.unit") == "collisions";
   const double old_end = extends->get_float("md.end.value");
   const double done = by_collisions ? at.collisions : at.time;
-  const std::string change = check_extension(c, *extends, "md.end.value", by_collisions ? "C" : "t",
-                                             done, rs.snapshots.size(), at.collisions);
+  change = check_extension(c, *extends, "md.end.value", by_collisions ? "C" : "t", done,
+                           rs.snapshots.size(), at.collisions);
   // The run of c resynchronises where the old run did, except at the old end when that
   // cut a chunk of md.series_interval short (an end by time always does) and c goes on.
   const double q = old_end / c.get_float("md.series_interval");
@@ -178,7 +179,6 @@ nlohmann::json resume_record(const cases::CaseDocument& c,
   j["extended_from_end"] = old_end;
   j["exact"] = !at_old_end || c.get_float("md.end.value") == old_end ||
                (by_collisions && std::abs(q - std::round(q)) < 1e-9);
-  j["change"] = change;  // for the report on stderr (not written to summary.json)
   return j;
 }
 
@@ -217,19 +217,19 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
     md::EngineState st;
     std::optional<cases::CaseDocument> extends;
     read_checkpoint(od.final_path("checkpoint.bin"), c, st, rs, &extends);
-    resumed = resume_record(c, extends, rs);
+    std::string change;
+    resumed = resume_record(c, extends, rs, change);
     engine = std::make_unique<md::Engine>(L, gas.sigma, gas.mass, *model, st);
     if (!opts.quiet)
       fmt::print(stderr, "md {}: resuming at C = {:.6g}{}\n", c.name(),
                  resumed["at_collisions"].get<double>(),
-                 !resumed.contains("extended_from_end")
+                 !extends
                      ? std::string()
-                     : fmt::format("{} ({})", resumed["change"].get<std::string>(),
+                     : fmt::format("{} ({})", change,
                                    resumed["exact"].get<bool>()
                                        ? "the same as an uninterrupted run of the new case"
                                        : "not bit for bit an uninterrupted run to the new end: "
                                          "the old end cut a series interval short"));
-    resumed.erase("change");
   } else {
     engine = std::make_unique<md::Engine>(
         L, gas.sigma, gas.mass, *model,
