@@ -149,8 +149,17 @@ class Validator {
   }
 
  private:
+  // The --set that made path: the override of path itself, or of a key below it (an
+  // unknown section that only an override created, e.g. --set nonsense.key=1).
+  const std::string* override_of(const std::string& path) const {
+    if (auto it = overrides_.find(path); it != overrides_.end()) return &it->second;
+    const auto below = overrides_.lower_bound(path + ".");
+    if (below != overrides_.end() && below->first.rfind(path + ".", 0) == 0) return &below->second;
+    return nullptr;
+  }
+
   std::string where(const std::string& path, const toml::node* n) const {
-    if (auto it = overrides_.find(path); it != overrides_.end()) return it->second;
+    if (const auto* o = override_of(path)) return *o;
     if (n) {
       const auto& src = n->source();
       if (src.begin.line > 0)
@@ -160,7 +169,7 @@ class Validator {
   }
 
   void error(const std::string& path, const toml::node* n, std::string msg) {
-    const bool located = n && n->source().begin.line > 0 && !overrides_.count(path);
+    const bool located = n && n->source().begin.line > 0 && !override_of(path);
     diagnostics.push_back({where(path, n), path, std::move(msg),
                            located ? static_cast<int>(n->source().begin.line) : 0,
                            located ? static_cast<int>(n->source().begin.column) : 0});
@@ -168,7 +177,7 @@ class Validator {
 
   // Unknown keys are located at the key itself, not at its value.
   void error_at_key(const std::string& path, const toml::key& k, std::string msg) {
-    if (overrides_.count(path) || k.source().begin.line == 0)
+    if (override_of(path) || k.source().begin.line == 0)
       return error(path, nullptr, std::move(msg));
     const auto& b = k.source().begin;
     diagnostics.push_back({fmt::format("{}:{}:{}", origin_, b.line, b.column), path, std::move(msg),

@@ -171,6 +171,9 @@ TEST_CASE("overrides (--set) are applied, typed, and reported by their origin", 
       text,
       Contains("--set linear.rtoll=1: linear.rtoll: unknown key (did you mean \"linear.rtol\"?)"));
   CHECK_THAT(text, Contains("--set nonsense: expected key=value"));
+  // An unknown section that only an override made is blamed on that override, not the file.
+  const auto d3 = diagnostics_of(kMinimal, {"nonsense.key=1"});
+  CHECK_THAT(all_text(d3), Contains("--set nonsense.key=1: nonsense: unknown key"));
   // A string where a number is expected is an error, not coerced.
   const auto d2 = diagnostics_of(kMinimal, {"linear.tau_end=abc"});
   CHECK_THAT(all_text(d2), Contains("linear.tau_end: expected a number, got the string \"abc\""));
