@@ -500,19 +500,21 @@ CaseDocument parse_case(const std::string& text, const std::string& origin, cons
   for (const auto& [key, where] : override_origins) origins[key] = where;
   CaseDocument resolved(name, origin, std::move(v.resolved), std::move(v.notes),
                         std::move(origins));
-  for (const auto& cc : case_schema().cross_checks) {
-    bool applies = true;
-    for (const auto& c : cc.when) {
-      if (!resolved.has(c.key)) {
-        applies = false;
-        break;
-      }
-      const auto val = resolved.get_string(c.key);
-      if (std::find(c.values.begin(), c.values.end(), val) == c.values.end()) applies = false;
-    }
-    if (applies) cc.check(resolved, diags);
-  }
+  auto applies = [&](const std::vector<Condition>& when) {
+    return std::all_of(when.begin(), when.end(), [&](const Condition& c) {
+      return resolved.has(c.key) && std::find(c.values.begin(), c.values.end(),
+                                              resolved.get_string(c.key)) != c.values.end();
+    });
+  };
+  for (const auto& cc : case_schema().cross_checks)
+    if (applies(cc.when)) cc.check(resolved, diags);
   if (!diags.empty()) throw CaseError(diags);
+  for (const auto& a : case_schema().advisories) {
+    if (!applies(a.when)) continue;
+    std::vector<std::string> notes;
+    a.note(resolved, notes);
+    for (auto& n : notes) resolved.add_note(std::move(n));
+  }
   return resolved;
 }
 

@@ -1,7 +1,9 @@
 // Keys of module "hydro" (physics.md sections 4-5, 8-9; docs/hydro.md).
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
+#include <iterator>
 #include <viscogas/cases/case.hpp>
 #include <viscogas/cases/schema.hpp>
 #include <viscogas/hydro/effect.hpp>
@@ -218,6 +220,24 @@ void add_hydro_schema(Schema& s) {
          const auto snaps = c.get_float_array("output.snapshots");
          if (!std::is_sorted(snaps.begin(), snaps.end()))
            d.push_back(c.problem("output.snapshots", "collision counts must increase"));
+       }});
+  // A snapshot after an end in collisions is not an error (a run may be extended to it with
+  // --resume, docs/outputs.md), but it is said before the run, not only after it.
+  s.advisories.push_back(
+      {.when = {{"module", {"hydro", "md"}}},
+       .note = [](const CaseDocument& c, std::vector<std::string>& notes) {
+         const std::string end = c.get_string("module") + ".end";
+         if (c.get_string(end + ".unit") != "collisions") return;
+         const double last = c.get_float(end + ".value");
+         const auto snaps = c.get_float_array("output.snapshots");
+         std::vector<double> after;
+         std::copy_if(snaps.begin(), snaps.end(), std::back_inserter(after),
+                      [&](double s) { return s > last; });
+         if (!after.empty())
+           notes.push_back(
+               fmt::format("output.snapshots: C = {} after the end ({}.value = {:g} collisions per "
+                           "particle); not taken unless the run is extended (--resume)",
+                           fmt::join(after, ", "), end, last));
        }});
   s.cross_checks.push_back(
       {.when = {hydro, {"hydro.integrator", {"arkode_imex"}}},

@@ -109,14 +109,16 @@ TEST_CASE("hydro milestones follow every step, whatever output.series_every", "[
 TEST_CASE("prl2004-hd with arkode_imex: runs end to end and reports its Newton and KLU work",
           "[stability]") {
   // The paper's case with the IMEX stepper, to 200 collisions per particle (clusters are
-  // forming). The file's hydro.cfl is set aside (a note), as the override makes it moot.
+  // forming). The file's hydro.cfl is set aside (a note), as the override makes it moot, and
+  // the file's snapshots after C = 200 are announced as not taken (a second note).
   const fs::path out = fs::temp_directory_path() / "viscogas-test-prl2004-hd-imex";
   fs::remove_all(out);
   const auto c =
       cases::load_case("prl2004-hd", {"hydro.integrator=\"arkode_imex\"", "hydro.end.value=200.0",
                                       "hydro.rtol=1e-3", "hydro.atol=1e-5"});
-  REQUIRE(c.notes().size() == 1);
+  REQUIRE(c.notes().size() == 2);
   CHECK(c.notes()[0].find("hydro.cfl set aside") != std::string::npos);
+  CHECK(c.notes()[1].find("output.snapshots: C = ") != std::string::npos);
   CHECK_FALSE(c.has("hydro.cfl"));
   app::run_case(c, {out, false, true, "test"});
   std::ifstream in(out / "summary.json");

@@ -263,3 +263,18 @@ TEST_CASE("differing_keys names the resolved keys two cases disagree on", "[unit
   CHECK(std::find(keys.begin(), keys.end(), "md.end.value") != keys.end());
   CHECK(std::find(keys.begin(), keys.end(), "linear.rtol") != keys.end());
 }
+
+TEST_CASE("snapshots after an end in collisions are announced before the run, not refused",
+          "[unit]") {
+  CHECK(load_case("md-quick").notes().empty());
+  const auto md = load_case("md-quick", {"md.end.value=500"});
+  REQUIRE(md.notes().size() == 1);
+  CHECK_THAT(md.notes()[0], Contains("output.snapshots: C = 800, 2000 after the end "
+                                     "(md.end.value = 500 collisions per particle)"));
+  // An end in time: where it falls in collisions is not known before the run.
+  CHECK(load_case("md-quick", {"md.end.unit=time", "md.end.value=1"}).notes().empty());
+  const auto hd = load_case("prl2004-hd", {"hydro.end.unit=collisions", "hydro.end.value=1",
+                                           "output.snapshots=[0.0, 2.0]"});
+  REQUIRE(hd.notes().size() == 1);
+  CHECK_THAT(hd.notes()[0], Contains("C = 2 after the end (hydro.end.value = 1 collisions"));
+}

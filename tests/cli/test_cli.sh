@@ -34,6 +34,10 @@ expect 2 "linear.rtol: expected a number" -- "$bin" run linear-shear --set linea
 expect 0 "hydro.cfl set aside: it applies only when hydro.integrator is one of" -- "$bin" check prl2004-hd --set hydro.integrator=arkode_imex
 also "prl2004-hd: ok"
 expect 2 "--set hydro.cfl=0.5: hydro.cfl: this key applies only when" -- "$bin" check prl2004-hd --set hydro.integrator=arkode_imex --set hydro.cfl=0.5
+# Snapshots after an end in collisions: a note before the run, not an error.
+expect 0 "note: output.snapshots: C = 800, 2000 after the end" -- "$bin" check md-quick --set md.end.value=500
+also "md-quick: ok"
+expect 2 "--set nonsense.key=1: nonsense: unknown key" -- "$bin" check md-quick --set nonsense.key=1
 expect 2 "" -- "$bin" run
 expect 2 "" -- "$bin" frobnicate
 [ -e "$tmp/r" ] && { echo "FAIL: a rejected case created its output directory"; fail=1; }

@@ -43,9 +43,11 @@ class CaseDocument {
   const std::string& name() const { return name_; }
   const std::filesystem::path& source() const { return source_; }
   const toml::table& table() const { return resolved_; }
-  // Keys of the file set aside because an override made them inapplicable (e.g. hydro.cfl
-  // once --set hydro.integrator=arkode_imex), one line each: the CLI prints them.
+  // Remarks on the case, one line each, which the CLI prints: keys of the file set aside
+  // because an override made them inapplicable (e.g. hydro.cfl once --set
+  // hydro.integrator=arkode_imex), and the schema's advisories.
   const std::vector<std::string>& notes() const { return notes_; }
+  void add_note(std::string note) { notes_.push_back(std::move(note)); }
   // The resolved case as TOML text (what `viscogas show` prints and outputs embed).
   std::string to_toml() const;
   // A problem with `key` found after validation (the schema's cross checks), located where

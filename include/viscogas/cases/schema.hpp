@@ -43,9 +43,18 @@ struct CrossCheck {
   std::function<void(const CaseDocument&, std::vector<Diagnostic>&)> check;
 };
 
+// A remark on a valid case, run after the cross checks passed: something the user may not
+// expect but did not get wrong (e.g. a snapshot after the end). show, check and run print
+// each as a "note:" line.
+struct Advisory {
+  std::vector<Condition> when;
+  std::function<void(const CaseDocument&, std::vector<std::string>&)> note;
+};
+
 struct Schema {
   std::vector<KeySpec> keys;
   std::vector<CrossCheck> cross_checks;
+  std::vector<Advisory> advisories;
 };
 
 // The full schema: common sections plus every module's.
