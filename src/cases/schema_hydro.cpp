@@ -263,6 +263,20 @@ void add_hydro_schema(Schema& s) {
          if (has("cooling") && model == "elastic")
            d.push_back(
                c.problem("hydro.effects", "cooling vanishes for elastic collisions; remove it"));
+         // dt_FE = 1 / (sum of the effects' rates): with none, nothing bounds a step (one
+         // step would jump to the end, or to C ~ 1e300 with an end in collisions).
+         const auto& registry = hydro::effect_registry();
+         if (std::none_of(registry.begin(), registry.end(), [&](const hydro::EffectEntry& e) {
+               return e.limits_step && has(e.name);
+             })) {
+           std::vector<std::string> limiting;
+           for (const auto& e : registry)
+             if (e.limits_step) limiting.push_back(e.name);
+           d.push_back(c.problem(
+               "hydro.effects",
+               fmt::format("no effect in this list bounds the time step (dt_FE); include one of {}",
+                           fmt::join(limiting, ", "))));
+         }
          if (has("viscous_heating") && !has("viscosity"))
            d.push_back(c.problem(
                "hydro.effects",

@@ -278,3 +278,19 @@ TEST_CASE("snapshots after an end in collisions are announced before the run, no
   REQUIRE(hd.notes().size() == 1);
   CHECK_THAT(hd.notes()[0], Contains("C = 2 after the end (hydro.end.value = 1 collisions"));
 }
+
+TEST_CASE("hydro: an effect list in which nothing bounds the time step is refused", "[unit]") {
+  const auto problems = [](const std::string& effects) {
+    try {
+      load_case("prl2004-hd", {"hydro.effects=" + effects});
+    } catch (const CaseError& e) {
+      return all_text(e.diagnostics());
+    }
+    return std::string();
+  };
+  CHECK_THAT(problems("[]"),
+             Contains("hydro.effects: no effect in this list bounds the time step"));
+  CHECK_THAT(problems("[\"density_heat_flux\"]"), Contains("include one of advection, pressure"));
+  CHECK(problems("[\"density_heat_flux\", \"cooling\"]").empty());
+  CHECK(problems("[\"advection\"]").empty());
+}

@@ -27,7 +27,11 @@ TEST_CASE(
     auto y = s.initial(noise(10.0, 3));
     for (std::size_t k = 0; k < L.n; ++k) y[L.theta() + k] = 1.0 + 0.3 * std::sin(0.7 * k);
     std::vector<double> f(y.size());
-    s.rhs->evaluate(10.0, y.data(), f.data(), hydro::Which::kAll);
+    double dt_fe = 0.0;
+    s.rhs->evaluate(10.0, y.data(), f.data(), hydro::Which::kAll, &dt_fe);
+    // The registry's limits_step (which the case check relies on) is what the code does:
+    // alone, the effect bounds dt_FE or leaves it at the 1e300 of no bound.
+    CHECK((dt_fe < 1e100) == entry.limits_step);
     double mass = 0, mom_x = 0, mom_y = 0, scale = 0;
     for (std::size_t k = 0; k < L.n; ++k) {
       mass += f[L.nu() + k];

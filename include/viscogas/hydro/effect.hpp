@@ -77,6 +77,9 @@ struct EffectEntry {
   std::string name;
   std::string term;  // the term it adds, as in equations.hpp
   std::unique_ptr<Effect> (*make)();
+  // Whether it bounds dt_FE: its stability() reports a rate, or (cooling) it makes the
+  // reference frame cool, whose rate bounds the step too. A case needs one such effect.
+  bool limits_step;
 };
 
 // Every effect, in the order the right-hand side applies them.
