@@ -15,7 +15,7 @@
 # whole process's, checkpoint loading and the bench's memory probes included (a change
 # that speeds up the probes, such as huge pages from a malloc tunable, then looks
 # faster). A build against itself reads 0.99-1.02 on the process CPU time (tenth
-# session) and 1.003-1.010 on the engine's (twelfth; docs/md.md). It does not check
+# session) and 1.003-1.010 on the engine's (twelfth; docs/md-performance-log.md). It does not check
 # trajectories: tools/md_compare.sh does.
 #
 # usage: tools/md_ab.sh [-r ROUNDS] [-s SLICE] [-k REPEAT] [-c CHECKPOINT_DIR | -n SIZES] BINARY_A BINARY_B

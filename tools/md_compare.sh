@@ -55,7 +55,7 @@ args=(bench md --quick)
 [ -n "$checkpoint" ] && args+=(--checkpoint "$checkpoint")
 for r in $(seq "$rounds"); do
   # A first in odd rounds, B first in even ones: the second binary of a round was measured
-  # up to 40% faster by order alone (docs/md.md, sixth session).
+  # up to 40% faster by order alone (docs/md-performance-log.md, sixth session).
   order="a b"
   [ $((r % 2)) -eq 0 ] && order="b a"
   for x in $order; do
