@@ -174,6 +174,19 @@ std::filesystem::path run_case(const cases::CaseDocument& c, const RunOptions& o
                  out.string(), c.name());
     return out;
   }
+  // A run that left a checkpoint is most likely wanted back with --resume, not replaced:
+  // say so instead of only "exists and is not empty".
+  if (opts.resume_dir.empty() && !opts.force && module != "linear" &&
+      std::filesystem::exists(out / "checkpoint.bin")) {
+    std::ifstream summary(out / "summary.json");
+    const auto j = nlohmann::json::parse(summary, nullptr, /*allow_exceptions=*/false);
+    const std::string status =
+        j.is_object() ? j.value("status", "of unknown status") : "without a summary";
+    throw io::OutputError(fmt::format(
+        "output directory {} holds a run ({}) with a checkpoint; pass --resume {} to continue "
+        "or extend it, --force to replace it, or --out to choose another",
+        out.string(), status, out.string()));
+  }
   const io::OutputDir dir =
       opts.resume_dir.empty() ? io::OutputDir(out, opts.force) : io::OutputDir::existing(out);
   if (opts.resume_dir.empty()) dir.write_text("case.toml", c.to_toml());

@@ -79,6 +79,9 @@ expect 0 "" -- "$bin" run md-quick --quiet --set gas.N=1000 --set md.end.value=2
 cp "$tmp/m/summary.json" "$tmp/m.summary"
 expect 0 "has completed (summary.json); nothing to resume" -- "$bin" run md-quick --set gas.N=1000 --set md.end.value=20.0 --set md.checkpoint_interval=10.0 --resume "$tmp/m"
 cmp -s "$tmp/m/summary.json" "$tmp/m.summary" || { echo "FAIL: resuming a completed run rewrote its summary.json"; fail=1; }
+# Running into a directory that holds a checkpoint points to --resume, and changes nothing.
+expect 2 "output directory $tmp/m holds a run (completed) with a checkpoint; pass --resume $tmp/m to continue or extend it" -- "$bin" run md-quick --set gas.N=1000 --set md.end.value=20.0 --out "$tmp/m"
+cmp -s "$tmp/m/summary.json" "$tmp/m.summary" || { echo "FAIL: a refused run changed the directory"; fail=1; }
 expect 0 "from the checkpoint in $tmp/m at C = 20 collisions per particle" -- "$bin" bench md --quick --checkpoint "$tmp/m"
 expect 0 "best, median, worst (2 runs)" -- "$bin" bench md --quick --repeat 2 --checkpoint "$tmp/m"
 also "engine CPU seconds: "
