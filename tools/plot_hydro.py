@@ -34,6 +34,9 @@ def main():
         sys.exit(f"plot_hydro: {h5path} not found (was output.hdf5 = false?)")
     made = []
     with h5py.File(h5path, "r") as f:
+        module = text(f.attrs.get("module", "?"))
+        if module != "hydro":
+            sys.exit(f"plot_hydro: {h5path} holds a run of the {module} module: use tools/plot_{module}.py")
         case = text(f.attrs["case"])
         s = f["series"]
         C, tau = s["collisions"][:], s["tau"][:]

@@ -32,6 +32,9 @@ def main():
     if not h5path.exists():
         sys.exit(f"plot_linear: {h5path} not found (was output.hdf5 = false?)")
     with h5py.File(h5path, "r") as f:
+        module = text(f.attrs.get("module", "?"))
+        if module != "linear":
+            sys.exit(f"plot_linear: {h5path} holds a run of the {module} module: use tools/plot_{module}.py")
         system = text(f.attrs["system"])
         kperp = f.attrs["k_perp_star"]
         case = text(f.attrs["case"])

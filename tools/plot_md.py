@@ -47,6 +47,9 @@ def main():
         sys.exit(f"plot_md: {h5path} not found (was output.hdf5 = false?)")
     made = []
     with h5py.File(h5path, "r") as f:
+        module = text(f.attrs.get("module", "?"))
+        if module != "md":
+            sys.exit(f"plot_md: {h5path} holds a run of the {module} module: use tools/plot_{module}.py")
         case, model = text(f.attrs["case"]), text(f.attrs["collision_model"])
         L = float(f.attrs["box_side_sigma"])
         snaps = [f["snapshots"][k] for k in sorted(f["snapshots"])]

@@ -100,6 +100,13 @@ if grep -q "failed" "$tmp/out"; then echo "FAIL: a work-precision run failed"; c
 cp "$tmp/out" "$tmp/wp.txt"
 expect 0 "wrote $tmp/wp.png (10 runs, grids 32^2)" -- /usr/bin/python3 "$(dirname "$0")/../../tools/plot_work_precision.py" "$tmp/wp.txt" "$tmp/wp.png"
 [ -s "$tmp/wp.png" ] || { echo "FAIL: plot_work_precision.py wrote no PNG"; fail=1; }
+# The plot scripts draw the runs of their module, and name the right script for another's.
+tools="$(dirname "$0")/../../tools"
+expect 0 "$tmp/m/fig2-energy.png" -- /usr/bin/python3 "$tools/plot_md.py" "$tmp/m"
+expect 0 "$tmp/h/fig2-energy.png" -- /usr/bin/python3 "$tools/plot_hydro.py" "$tmp/h"
+expect 0 ".png" -- /usr/bin/python3 "$tools/plot_linear.py" "$tmp/r"
+expect 1 "holds a run of the md module: use tools/plot_md.py" -- /usr/bin/python3 "$tools/plot_hydro.py" "$tmp/m"
+expect 1 "holds a run of the hydro module: use tools/plot_hydro.py" -- /usr/bin/python3 "$tools/plot_linear.py" "$tmp/h"
 expect 2 "options of bench md" -- "$bin" bench work-precision --quick --sizes 500
 expect 0 "    2000   viscoelastic" -- "$bin" bench md --quick --sizes 500,2000
 expect 2 "not --checkpoint" -- "$bin" bench md --quick --sizes 500 --checkpoint "$tmp/m"
