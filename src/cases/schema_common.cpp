@@ -57,7 +57,7 @@ void add_common_schema(Schema& s) {
                .choices = {"viscoelastic", "constant", "elastic"}});
   k.push_back({.path = "collision.gamma",
                .type = ValueType::kFloat,
-               .description = "viscoelastic dissipation constant gamma of Eq. (1)",
+               .description = "viscoelastic dissipation constant gamma of Eq. (1) (paper: 0.0577)",
                .default_toml = "0.0577",
                .min = 0.0,
                .when = {viscoelastic}});

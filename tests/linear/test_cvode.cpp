@@ -39,7 +39,7 @@ void check_convergence(const std::vector<double>& dev) {
 }
 
 const std::vector<double> kRtols = {1e-4, 1e-6, 1e-8, 1e-11};
-const double kPaperDelta = 0.0577 / 1.1534;
+const double kPaperDelta = 0.0577 / 1.1534;  // paper case: gamma / C1 (physics.md s.2), T0 = m = 1
 
 }  // namespace
 
