@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   run->add_option("CASE", case_name, "case name (in cases/) or path to a .toml file")->required();
   auto* out_option = run->add_option("--out", out_dir, "output directory (default out/<case>)");
   auto* force_option = run->add_flag("--force", force, "replace an existing output directory");
-  run->add_flag("--quiet", quiet, "no progress or report on stderr");
+  run->add_flag("--quiet", quiet, "no progress, notes or report on stderr");
   std::string resume;
   // (A resumed run writes into DIR, its own directory: --out and --force would be ignored.)
   run->add_option("--resume", resume,
@@ -212,7 +212,7 @@ int main(int argc, char** argv) {
       return bad ? 2 : 0;
     } else if (app.got_subcommand("run")) {
       const auto c = viscogas::cases::load_case(case_name, overrides);
-      print_notes(c);
+      if (!quiet) print_notes(c);
       viscogas::app::install_interrupt_handlers(!quiet);
       viscogas::app::RunOptions opts{out_dir, force, quiet, command_line, resume};
       const auto out = viscogas::app::run_case(c, opts);
