@@ -66,9 +66,21 @@ void RightHandSide::derive(const Context& c, const Fields& f, unsigned needs) {
     }
   }
   if (needs & kTransport) {
-    derived_.transport.resize(n);
-    for (std::size_t k = 0; k < n; ++k)
-      derived_.transport[k] = std::sqrt(f.theta[k]) / derived_.g_hat[k];
+    auto& d = derived_;
+    d.transport.resize(n);
+    d.eta.resize(n);
+    d.kappa.resize(n);
+    const auto& p = transport_.params();
+    const bool corrected =
+        p.eta.b1 != 0.0 || p.eta.b2 != 0.0 || p.kappa.b1 != 0.0 || p.kappa.b2 != 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double base = std::sqrt(f.theta[k]) / d.g_hat[k];
+      d.transport[k] = d.eta[k] = d.kappa[k] = base;
+      if (!corrected) continue;
+      const double dp = c.delta_prime_h * std::pow(f.theta[k], 0.1);  // delta'(T)
+      d.eta[k] = base * p.eta.factor(dp);
+      d.kappa[k] = base * p.kappa.factor(dp);
+    }
   }
   if (needs & kEos) {
     derived_.z.resize(n);

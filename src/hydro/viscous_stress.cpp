@@ -14,11 +14,10 @@ void viscous_stress(const Context& c, const Derived& d, std::vector<double>& txx
   const double ihx = 1.0 / c.grid.hx, ihy = 1.0 / c.grid.hy;
   for (std::size_t k = 0; k < n; ++k) {
     const double a = (d.wx[nb.e[k]] - d.wx[k]) * ihx, b = (d.wy[nb.n[k]] - d.wy[k]) * ihy;
-    txx[k] = d.transport[k] * (a - b);
+    txx[k] = d.eta[k] * (a - b);
     // Corner k: lower-left of cell k; surrounded by cells k, w, s, sw.
     const auto sw = nb.s[nb.w[k]];
-    const double eta_c =
-        0.25 * (d.transport[k] + d.transport[nb.w[k]] + d.transport[nb.s[k]] + d.transport[sw]);
+    const double eta_c = 0.25 * (d.eta[k] + d.eta[nb.w[k]] + d.eta[nb.s[k]] + d.eta[sw]);
     shear[k] = (d.wx[k] - d.wx[nb.s[k]]) * ihy + (d.wy[k] - d.wy[nb.w[k]]) * ihx;
     txy[k] = eta_c * shear[k];
   }

@@ -233,3 +233,62 @@ TEST_CASE("hydro's eps_T from delta' equals the collision model's eps(v_T(T))", 
                    s.model->typical_restitution(T, s.gas.mass)) < 1e-14);
   }
 }
+
+TEST_CASE("the transport corrections (1 + b1 delta' + b2 delta'^2) reach their effects", "[unit]") {
+  // Each of eta, kappa, mu (and zeta) is multiplied by its own factor (transport.hpp). On a
+  // state where the factor is the same in every cell (Theta = 1, so delta' = delta'_h), the
+  // effect's tendency is the uncorrected one times that factor. Theta nearly uniform for
+  // heat conduction, which needs a gradient of Theta: O(1e-7) off.
+  const double b1 = 3.0, b2 = -20.0;
+  auto tendency = [&](const std::string& effect, const hydro::TransportParams& tp) {
+    Setup s(12, 10, 60.0, {effect}, "viscoelastic", tp);
+    const auto& L = s.rhs->layout();
+    const auto& g = s.rhs->grid();
+    std::vector<double> y(L.size(), 0.0);
+    for (std::size_t k = 0; k < L.n; ++k) {
+      const double x = 2.0 * std::numbers::pi * static_cast<double>(k % g.nx) / g.nx;
+      const double z = 2.0 * std::numbers::pi * static_cast<double>(k / g.nx) / g.ny;
+      y[L.nu() + k] = effect == "density_heat_flux" ? 1.0 + 0.2 * std::sin(x) * std::cos(z) : 1.0;
+      y[L.px() + k] = 0.1 * std::sin(z);
+      y[L.py() + k] = 0.1 * std::cos(x);
+      y[L.theta() + k] = effect == "heat_conduction" ? 1.0 + 1e-7 * std::sin(x + z) : 1.0;
+    }
+    std::vector<double> f(y.size());
+    s.rhs->evaluate(0.0, y.data(), f.data(), hydro::Which::kAll);
+    return std::make_pair(f, s.frame->delta_prime(0.0));
+  };
+  struct Case {
+    std::string effect;
+    hydro::Corrections hydro::TransportParams::*which;
+    bool momentum;  // the tendency compared: of p (viscosity) or of Theta
+  };
+  for (const Case& t : {Case{"viscosity", &hydro::TransportParams::eta, true},
+                        Case{"heat_conduction", &hydro::TransportParams::kappa, false},
+                        Case{"density_heat_flux", &hydro::TransportParams::mu, false}}) {
+    INFO("effect " << t.effect);
+    hydro::TransportParams corrected;
+    (corrected.*t.which) = {b1, b2};
+    const auto [base, dp] = tendency(t.effect, {});
+    const auto [with, dp2] = tendency(t.effect, corrected);
+    REQUIRE(dp > 0.0);
+    const double factor = 1.0 + b1 * dp + b2 * dp * dp;
+    CHECK(std::abs(factor - 1.0) > 0.05);  // a factor that a missing correction would show
+    Setup s(12, 10, 60.0, {t.effect});
+    const auto& L = s.rhs->layout();
+    const std::size_t from = t.momentum ? L.px() : L.theta();
+    double num = 0.0, den = 0.0, biggest = 0.0;
+    for (std::size_t k = from; k < from + L.n; ++k) {
+      num += with[k] * base[k];
+      den += base[k] * base[k];
+      biggest = std::max(biggest, std::abs(base[k]));
+    }
+    REQUIRE(biggest > 0.0);
+    CHECK_THAT(num / den, Catch::Matchers::WithinRel(factor, 1e-5));
+  }
+  hydro::TransportParams z;
+  z.zeta = {b1, b2};
+  Setup plain(4, 4, 10.0, {"cooling"}), zeta(4, 4, 10.0, {"cooling"}, "viscoelastic", z);
+  const double dp = 0.04;
+  CHECK_THAT(zeta.transport->cooling_coefficient(dp) / plain.transport->cooling_coefficient(dp),
+             Catch::Matchers::WithinRel(1.0 + b1 * dp + b2 * dp * dp, 1e-14));
+}

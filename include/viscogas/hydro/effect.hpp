@@ -20,7 +20,7 @@ enum class Part { kExplicit, kImplicit };
 // Shared derived fields (bit flags of Effect::needs()).
 enum Needs : unsigned {
   kFaceVelocity = 1u << 0,   // w_x, w_y on faces (p / face-averaged nu), div w at centres
-  kTransport = 1u << 1,      // eta^ = kappa^ = sqrt(Theta)/g^ at centres
+  kTransport = 1u << 1,      // eta^, kappa^ at centres (sqrt(Theta)/g^, times corrections)
   kEos = 1u << 2,            // Z at centres
   kTemperature = 1u << 3,    // physical T and Theta^0.1 at centres
   kViscousStress = 1u << 4,  // tau^_xx at centres, tau^_xy and the shear rate at corners
@@ -42,8 +42,11 @@ struct Fields {  // read-only views of the state
 };
 
 struct Derived {
-  std::vector<double> wx, wy, divw;     // kFaceVelocity
-  std::vector<double> transport;        // kTransport: eta^ = kappa^
+  std::vector<double> wx, wy, divw;  // kFaceVelocity
+  // kTransport: sqrt(Theta)/g^, which is eta^ = kappa^ at the paper's leading order; and
+  // eta^, kappa^ times the case's (1 + b1 delta' + b2 delta'^2) (transport.hpp), equal to
+  // it unless hydro.transport.eta_b1, _b2, kappa_b1 or _b2 is set.
+  std::vector<double> transport, eta, kappa;
   std::vector<double> z;                // kEos
   std::vector<double> g_hat;            // always: g2(phi_h nu)/g2(phi_h) (1 with g2 held)
   std::vector<double> txx, txy, shear;  // kViscousStress (viscous_stress.hpp)

@@ -1,7 +1,8 @@
 // density_heat_flux: the heat flux driven by density gradients, specific to granular gases
 // (paper Eq. 6, fifth term; mu = mu1 delta'(T) (T/n) kappa, physics.md s.4).
 //   d Theta/dtau = (4 mu1 delta'_h / nu) div(m^ grad nu),  m^ = Theta^1.1 kappa^ / nu
-//                  x (1 + mu_b1 delta' + mu_b2 delta'^2),  m^ on a face = mean of its cells.
+//                  x (1 + mu_b1 delta' + mu_b2 delta'^2),  m^ on a face = mean of its cells;
+//                  kappa^ here is the leading-order one: mu carries its own correction.
 // Only for viscoelastic particles (mu = O(delta')); linearised it gives -4 mu1 k^2 delta' rho
 // of Eq. (Fmodes3).
 #include <cmath>

@@ -1,6 +1,7 @@
 // heat_conduction: Fourier heat flux (paper Eq. 6, fourth term).
 //   d Theta/dtau = (4/nu) div(kappa^ grad Theta),  kappa^ on a face = mean of its two cells.
-// The factor 4 is kappa_h / (n_h omega_h l0^2 / 2) = 2 x 2.
+// The factor 4 is kappa_h / (n_h omega_h l0^2 / 2) = 2 x 2. kappa^ includes the case's
+// kappa_b1, kappa_b2 corrections (Derived::kappa).
 #include <viscogas/hydro/effect.hpp>
 
 namespace viscogas::hydro {
@@ -15,7 +16,7 @@ class HeatConduction final : public Effect {
   void add(const Context& c, const Fields& f, const Derived& d, Tendency& out) const override {
     const auto& nb = c.nb;
     const double ax = 1.0 / (c.grid.hx * c.grid.hx), ay = 1.0 / (c.grid.hy * c.grid.hy);
-    const auto& kap = d.transport;
+    const auto& kap = d.kappa;
     const double* th = f.theta;
     for (std::size_t k = 0; k < c.grid.cells(); ++k) {
       const auto e = nb.e[k], w = nb.w[k], n = nb.n[k], s = nb.s[k];
@@ -34,7 +35,7 @@ class HeatConduction final : public Effect {
   void stability(const Context& c, const Fields& f, const Derived& d,
                  StabilityRates& r) const override {
     const auto& nb = c.nb;
-    const auto& kap = d.transport;
+    const auto& kap = d.kappa;
     const double ax = 1.0 / (c.grid.hx * c.grid.hx), ay = 1.0 / (c.grid.hy * c.grid.hy);
     double m = 0.0;
     for (std::size_t k = 0; k < c.grid.cells(); ++k) {

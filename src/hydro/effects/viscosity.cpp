@@ -2,6 +2,7 @@
 //   d p/dtau = div(eta^ tau^),  tau^_xx = -tau^_yy = eta^ (d_x w_x - d_y w_y)   at centres,
 //                               tau^_xy = eta^_c (d_y w_x + d_x w_y)          at corners,
 // eta^_c the mean of the four cells around a corner. Flux form: total momentum unchanged.
+// eta^ includes the case's eta_b1, eta_b2 corrections (Derived::eta).
 // The stress is a shared derived field (kViscousStress, src/hydro/viscous_stress.cpp):
 // computed once per evaluation for this effect and viscous_heating.
 #include <cmath>
@@ -35,7 +36,7 @@ class Viscosity final : public Effect {
   void stability(const Context& c, const Fields& f, const Derived& d,
                  StabilityRates& r) const override {
     const auto& nb = c.nb;
-    const auto& eta = d.transport;
+    const auto& eta = d.eta;
     const double ax = 1.0 / (c.grid.hx * c.grid.hx), ay = 1.0 / (c.grid.hy * c.grid.hy);
     auto corner = [&](std::size_t k) {  // eta^ at the lower-left corner of cell k
       return 0.25 * (eta[k] + eta[nb.w[k]] + eta[nb.s[k]] + eta[nb.s[nb.w[k]]]);
