@@ -269,12 +269,11 @@ TEST_CASE("the transport corrections (1 + b1 delta' + b2 delta'^2) reach their e
     hydro::TransportParams corrected;
     (corrected.*t.which) = {b1, b2};
     const auto [base, dp] = tendency(t.effect, {});
-    const auto [with, dp2] = tendency(t.effect, corrected);
+    const auto with = tendency(t.effect, corrected).first;
     REQUIRE(dp > 0.0);
     const double factor = 1.0 + b1 * dp + b2 * dp * dp;
     CHECK(std::abs(factor - 1.0) > 0.05);  // a factor that a missing correction would show
-    Setup s(12, 10, 60.0, {t.effect});
-    const auto& L = s.rhs->layout();
+    const hydro::StateLayout L(hydro::Grid(12, 10, 60.0, 60.0));
     const std::size_t from = t.momentum ? L.px() : L.theta();
     double num = 0.0, den = 0.0, biggest = 0.0;
     for (std::size_t k = from; k < from + L.n; ++k) {
