@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstring>
 #include <iterator>
+#include <optional>
 #include <viscogas/app/run.hpp>
 #include <viscogas/io/binary.hpp>
 #include <viscogas/io/output_dir.hpp>
@@ -143,15 +144,22 @@ std::vector<double> snapshots_not_reached(const cases::CaseDocument& c, std::siz
 
 namespace {
 
+// The status that DIR/summary.json gives its run; nullopt if there is no readable summary.
+std::optional<std::string> summary_status(const std::filesystem::path& dir) {
+  std::ifstream summary(dir / "summary.json");
+  if (!summary) return std::nullopt;
+  const auto j = nlohmann::json::parse(summary, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object()) return std::nullopt;
+  return j.value("status", "of unknown status");
+}
+
 // Whether DIR holds a completed run of the resolved case c: its case.toml is c's, and its
 // summary.json (written last) says "completed".
 bool run_completed(const std::filesystem::path& dir, const cases::CaseDocument& c) {
-  std::ifstream summary(dir / "summary.json"), case_file(dir / "case.toml");
-  if (!summary || !case_file) return false;
+  std::ifstream case_file(dir / "case.toml");
+  if (!case_file) return false;
   const std::string case_text{std::istreambuf_iterator<char>(case_file), {}};
-  if (case_text != c.to_toml()) return false;
-  const auto j = nlohmann::json::parse(summary, nullptr, /*allow_exceptions=*/false);
-  return j.is_object() && j.value("status", "") == "completed";
+  return case_text == c.to_toml() && summary_status(dir) == "completed";
 }
 
 }  // namespace
@@ -178,10 +186,7 @@ std::filesystem::path run_case(const cases::CaseDocument& c, const RunOptions& o
   // say so instead of only "exists and is not empty".
   if (opts.resume_dir.empty() && !opts.force && module != "linear" &&
       std::filesystem::exists(out / "checkpoint.bin")) {
-    std::ifstream summary(out / "summary.json");
-    const auto j = nlohmann::json::parse(summary, nullptr, /*allow_exceptions=*/false);
-    const std::string status =
-        j.is_object() ? j.value("status", "of unknown status") : "without a summary";
+    const std::string status = summary_status(out).value_or("without a summary");
     throw io::OutputError(fmt::format(
         "output directory {} holds a run ({}) with a checkpoint; pass --resume {} to continue "
         "or extend it, --force to replace it, or --out to choose another",
