@@ -40,6 +40,29 @@ void add_md_schema(Schema& s) {
        .default_toml = "0.0",
        .min = 0.0,
        .when = {md}});
+  const Condition shear{"md.initial.kind", {"shear_mode"}};
+  k.push_back({.path = "md.initial.kind",
+               .type = ValueType::kString,
+               .description = "initial state: a melted square lattice (physics.md s.7), with a "
+                              "shear flow for shear_mode",
+               .default_toml = "\"lattice\"",
+               .choices = {"lattice", "shear_mode"},
+               .when = {md}});
+  k.push_back(
+      {.path = "md.initial.amplitude",
+       .type = ValueType::kFloat,
+       .description = "shear flow u_y = amplitude v_T sin(2 pi l x / L), v_T = sqrt(2 T0/m)",
+       .min = -1.0,
+       .max = 1.0,
+       .min_exclusive = true,
+       .max_exclusive = true,
+       .when = {md, shear}});
+  k.push_back({.path = "md.initial.mode_index",
+               .type = ValueType::kInteger,
+               .description = "wave index l of the shear flow: k = 2 pi l / L along x",
+               .default_toml = "1",
+               .min = 1,
+               .when = {md, shear}});
   k.push_back(
       {.path = "output.fields_grid",
        .type = ValueType::kIntegerArray,

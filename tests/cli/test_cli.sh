@@ -114,6 +114,15 @@ also "    1e+01 |"
 [ -s "$tmp/cmp.png" ] && [ -s "$tmp/cmp.json" ] || { echo "FAIL: compare_md_hydro.py wrote no PNG or JSON"; fail=1; }
 expect 1 "not of the same gas (gas.N = 1000 against 100000)" -- /usr/bin/python3 "$tools/compare_md_hydro.py" "$tmp/m" "$tmp/h"
 expect 1 "holds a run of the hydro module, not md" -- /usr/bin/python3 "$tools/compare_md_hydro.py" "$tmp/h8" "$tmp/h8"
+# The md's shear viscosity from a shear wave (md-shear-wave, 2000 disks: a second).
+expect 0 "" -- "$bin" run md-shear-wave --quiet --set gas.N=2000 --set md.initial.mode_index=1 --set md.end.value=120 --out "$tmp/sw"
+expect 0 "mean of 1: eta/eta0 = " -- /usr/bin/python3 "$tools/md_viscosity.py" "$tmp/sw" --json "$tmp/sw.json"
+also "dense Enskog 1.3036"
+[ -s "$tmp/sw.json" ] || { echo "FAIL: md_viscosity.py wrote no JSON"; fail=1; }
+expect 1 "did not start from a shear wave" -- /usr/bin/python3 "$tools/md_viscosity.py" "$tmp/m"
+expect 1 "holds a run of the hydro module, not md" -- /usr/bin/python3 "$tools/md_viscosity.py" "$tmp/h8"
+expect 2 "md.initial.amplitude: " -- "$bin" check md-shear-wave --set md.initial.amplitude=1.5
+expect 2 "--set md.initial.amplitude=0.1: md.initial.amplitude: this key applies only when" -- "$bin" check md-quick --set md.initial.amplitude=0.1
 expect 2 "options of bench md" -- "$bin" bench work-precision --quick --sizes 500
 expect 0 "    2000   viscoelastic" -- "$bin" bench md --quick --sizes 500,2000
 expect 2 "not --checkpoint" -- "$bin" bench md --quick --sizes 500 --checkpoint "$tmp/m"

@@ -1,6 +1,8 @@
 // Event-driven MD against kinetic theory (physics.md sections 1-3, 7; issue 4).
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
+#include <vector>
 #include <viscogas/md/engine.hpp>
 
 using namespace viscogas;
@@ -152,4 +154,69 @@ TEST_CASE("md viscoelastic: cooling per collision of kinetic theory, first and s
     CHECK_THAT(T, WithinRel(law->temperature_ratio_at_tau(2 * C), 0.01));  // the paper's law
     CHECK_THAT(T, WithinRel(rate_law(0.005, true, C), 0.01));
   }
+}
+
+TEST_CASE("md elastic gas: a shear wave decays at the dense Enskog viscosity, not at eta0/g2",
+          "[md]") {
+  // A shear wave u_y = a sin(k x) solves the Navier-Stokes equations with no advection, and
+  // decays as d ln a / dt = -eta(T) k^2 / (m n). Its viscous heat raises T (by A^2/2 at
+  // most), and eta grows as sqrt(T): so ln a is fitted against s = int sqrt(T/T0) dt, whose
+  // slope is -eta(T0) k^2 / (m n). T is the thermal part, E - m a^2 / 4.
+  // Theories at phi = 0.2 (g2 = 1.4258), in units of eta0 = (1/(2 sigma)) sqrt(m T/pi):
+  //   dense Enskog (Gass, J. Chem. Phys. 54, 1898 (1971)): 1/g2 + 2 phi + (1 + 8/pi) phi^2 g2
+  //     = 1.304 (transport model "enskog" of hydro);
+  //   the paper's eta0/g2 = 0.701 (transport model "prl2004").
+  // N = 1e4, k = 2 pi 2 / L = 0.063 / sigma (k l0 ~ 0.06), A = 0.5, fitted from C = 5 to
+  // s = 1 / (nu_E k^2) (a falls ~e-fold). Over 16 seeds: eta / eta0 = 1.429, scatter 0.065
+  // between seeds, so 1.096 +- 0.012 times Enskog (docs/md.md, "Viscosity from a shear
+  // wave"). The mean of four seeds (statistical error 2.3%) is asserted within 20% of Enskog
+  // and above 1.6 eta0/g2: the two theories differ by 1.86x.
+  const Box b(10000);
+  const physics::ElasticModel el;
+  const double n = b.n / (b.L * b.L), k = 2.0 * std::numbers::pi * 2 / b.L, A = 0.5;
+  const double g2 = b.gas.g2(), phi = 0.2, eta0 = 0.5 / std::sqrt(std::numbers::pi);
+  const double enskog = 1.0 / g2 + 2 * phi + (1 + 8 / std::numbers::pi) * phi * phi * g2;
+  const double s_end = 1.0 / (enskog * eta0 / n * k * k);
+  double sum = 0;
+  const int seeds = 4;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    auto disks = md::initial_disks(b.n, b.L, 1.0, 1.0, 1.0, static_cast<std::uint64_t>(seed));
+    md::add_shear_mode(disks, b.L, 1.0, 1.0, A, 2);
+    md::Engine e(b.L, 1.0, 1.0, el, std::move(disks));
+    std::vector<double> s_at, ln_a;
+    double s = 0, t_prev = 0, root_t_prev = 1;
+    e.run(5 * b.n / 2);
+    while (s < s_end) {
+      e.synchronise();
+      double proj = 0;
+      for (const auto& d : e.disks()) proj += e.velocity_scale() * d.uy * std::sin(k * d.x);
+      const double a = 2.0 * proj / b.n, T = e.energy_per_particle() - 0.25 * a * a;
+      const double t = e.physical_time();
+      s += 0.5 * (std::sqrt(T) + root_t_prev) * (t - t_prev);  // trapezoid rule
+      t_prev = t;
+      root_t_prev = std::sqrt(T);
+      s_at.push_back(s);
+      ln_a.push_back(std::log(a));
+      e.run(b.n);  // two collisions per particle
+    }
+    // Least-squares slope of ln a against s, each point weighted by a^2: the thermal noise
+    // in a is the same at all times, so the error of ln a grows as 1/a.
+    double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (std::size_t i = 0; i < s_at.size(); ++i) {
+      const double w = std::exp(2.0 * ln_a[i]);
+      sw += w;
+      sx += w * s_at[i];
+      sy += w * ln_a[i];
+      sxx += w * s_at[i] * s_at[i];
+      sxy += w * s_at[i] * ln_a[i];
+    }
+    const double slope = (sw * sxy - sx * sy) / (sw * sxx - sx * sx);
+    const double eta = -slope * n / (k * k);
+    INFO("seed " << seed << ": eta / eta0 = " << eta / eta0);
+    sum += eta / eta0;
+  }
+  const double mean = sum / seeds;
+  INFO("mean eta / eta0 = " << mean << ", Enskog " << enskog << ", eta0/g2 " << 1 / g2);
+  CHECK_THAT(mean, WithinRel(enskog, 0.2));
+  CHECK(mean > 1.6 / g2);
 }
