@@ -136,6 +136,8 @@ HydroProblem::HydroProblem(const cases::CaseDocument& c) {
   gas = cases::make_gas(c);
   model = cases::make_collision_model(c);
   hydro::TransportParams tp;
+  tp.model = c.get_string("hydro.transport.model") == "enskog" ? hydro::TransportModel::kEnskog
+                                                               : hydro::TransportModel::kPrl2004;
   tp.eos = c.get_string("hydro.eos") == "ideal" ? hydro::Eos::kIdeal : hydro::Eos::kEnskog;
   tp.local_g2 = c.get_bool("hydro.transport.local_g2");
   if (c.has("collision.mu1")) tp.mu1 = c.get_float("collision.mu1");

@@ -74,6 +74,14 @@ void add_hydro_schema(Schema& s) {
                .default_toml = "\"enskog\"",
                .choices = {"enskog", "ideal"},
                .when = {hydro}});
+  k.push_back({.path = "hydro.transport.model",
+               .type = ValueType::kString,
+               .description = "\"prl2004\": eta = eta0/g2, kappa = kappa0/g2 (the paper's); "
+                              "\"enskog\": the dense Enskog eta, kappa and bulk viscosity of "
+                              "disks (transport.hpp)",
+               .default_toml = "\"prl2004\"",
+               .choices = {"prl2004", "enskog"},
+               .when = {hydro}});
   k.push_back({.path = "hydro.transport.local_g2",
                .type = ValueType::kBool,
                .description = "g2 at the local density (true) or held at its homogeneous value "

@@ -70,16 +70,26 @@ void RightHandSide::derive(const Context& c, const Fields& f, unsigned needs) {
     d.transport.resize(n);
     d.eta.resize(n);
     d.kappa.resize(n);
+    const bool bulk = transport_.has_bulk_viscosity();
+    d.eta_bulk.resize(bulk ? n : 0);
     const auto& p = transport_.params();
     const bool corrected =
         p.eta.b1 != 0.0 || p.eta.b2 != 0.0 || p.kappa.b1 != 0.0 || p.kappa.b2 != 0.0;
+    const bool prl2004 = p.model == TransportModel::kPrl2004;
     for (std::size_t k = 0; k < n; ++k) {
-      const double base = std::sqrt(f.theta[k]) / d.g_hat[k];
+      const double s = std::sqrt(f.theta[k]);
+      const double base = s / d.g_hat[k];  // the paper's eta^ = kappa^
       d.transport[k] = d.eta[k] = d.kappa[k] = base;
+      if (!prl2004) {
+        const auto m = transport_.density_factors(f.nu[k]);
+        d.eta[k] = s * m.eta;
+        d.kappa[k] = s * m.kappa;
+        d.eta_bulk[k] = s * m.bulk;
+      }
       if (!corrected) continue;
       const double dp = c.delta_prime_h * std::pow(f.theta[k], 0.1);  // delta'(T)
-      d.eta[k] = base * p.eta.factor(dp);
-      d.kappa[k] = base * p.kappa.factor(dp);
+      d.eta[k] *= p.eta.factor(dp);
+      d.kappa[k] *= p.kappa.factor(dp);
     }
   }
   if (needs & kEos) {
@@ -89,7 +99,7 @@ void RightHandSide::derive(const Context& c, const Fields& f, unsigned needs) {
           f.nu[k], transport_.typical_restitution(c.delta_prime_h * derived_.theta01[k]));
   }
   if (needs & kViscousStress)
-    viscous_stress(c, derived_, derived_.txx, derived_.txy, derived_.shear);
+    viscous_stress(c, derived_, derived_.txx, derived_.txy, derived_.shear, derived_.tbulk);
 }
 
 void RightHandSide::evaluate(double tau, const double* y, double* dy, Which which, double* dt_fe) {

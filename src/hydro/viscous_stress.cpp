@@ -5,7 +5,7 @@
 namespace viscogas::hydro {
 
 void viscous_stress(const Context& c, const Derived& d, std::vector<double>& txx,
-                    std::vector<double>& txy, std::vector<double>& shear) {
+                    std::vector<double>& txy, std::vector<double>& shear, std::vector<double>& tb) {
   const auto& nb = c.nb;
   const auto n = c.grid.cells();
   txx.resize(n);
@@ -21,6 +21,8 @@ void viscous_stress(const Context& c, const Derived& d, std::vector<double>& txx
     shear[k] = (d.wx[k] - d.wx[nb.s[k]]) * ihy + (d.wy[k] - d.wy[nb.w[k]]) * ihx;
     txy[k] = eta_c * shear[k];
   }
+  tb.resize(d.eta_bulk.size());
+  for (std::size_t k = 0; k < tb.size(); ++k) tb[k] = d.eta_bulk[k] * d.divw[k];
 }
 
 }  // namespace viscogas::hydro

@@ -10,6 +10,7 @@
 #include "hydro_setup.hpp"
 
 using namespace test_hydro;
+using Catch::Matchers::WithinRel;
 
 TEST_CASE(
     "every registered effect is documented, conserves mass and momentum, and is at rest in the HCS",
@@ -18,78 +19,84 @@ TEST_CASE(
   REQUIRE(in);
   std::stringstream doc;
   doc << in.rdbuf();
-  for (const auto& entry : hydro::effect_registry()) {
-    INFO("effect " << entry.name);
-    CHECK(doc.str().find("`" + entry.name + "`") != std::string::npos);
-    Setup s(16, 12, 300.0, {entry.name});
-    const auto& L = s.rhs->layout();
-    // A random state: sums of the tendencies of nu and p vanish to round-off.
-    auto y = s.initial(noise(10.0, 3));
-    for (std::size_t k = 0; k < L.n; ++k) y[L.theta() + k] = 1.0 + 0.3 * std::sin(0.7 * k);
-    std::vector<double> f(y.size());
-    double dt_fe = 0.0;
-    s.rhs->evaluate(10.0, y.data(), f.data(), hydro::Which::kAll, &dt_fe);
-    // The registry's limits_step (which the case check relies on) is what the code does:
-    // alone, the effect bounds dt_FE or leaves it at the 1e300 of no bound.
-    CHECK((dt_fe < 1e100) == entry.limits_step);
-    double mass = 0, mom_x = 0, mom_y = 0, scale = 0;
-    for (std::size_t k = 0; k < L.n; ++k) {
-      mass += f[L.nu() + k];
-      mom_x += f[L.px() + k];
-      mom_y += f[L.py() + k];
-      scale += std::abs(f[L.nu() + k]) + std::abs(f[L.px() + k]) + std::abs(f[L.py() + k]) +
-               std::abs(f[L.theta() + k]);
-    }
-    // The frame term -(lambda/2) p changes the reduced momentum (cooling only): subtract it.
-    if (entry.name == "cooling") {
-      const double lambda = s.frame->lambda(10.0);
+  for (const auto& entry : hydro::effect_registry())
+    for (const auto model : {hydro::TransportModel::kPrl2004, hydro::TransportModel::kEnskog}) {
+      INFO("effect " << entry.name << ", transport model " << static_cast<int>(model));
+      CHECK(doc.str().find("`" + entry.name + "`") != std::string::npos);
+      hydro::TransportParams tp;
+      tp.model = model;
+      Setup s(16, 12, 300.0, {entry.name}, "viscoelastic", tp);
+      const auto& L = s.rhs->layout();
+      // A random state: sums of the tendencies of nu and p vanish to round-off.
+      auto y = s.initial(noise(10.0, 3));
+      for (std::size_t k = 0; k < L.n; ++k) y[L.theta() + k] = 1.0 + 0.3 * std::sin(0.7 * k);
+      std::vector<double> f(y.size());
+      double dt_fe = 0.0;
+      s.rhs->evaluate(10.0, y.data(), f.data(), hydro::Which::kAll, &dt_fe);
+      // The registry's limits_step (which the case check relies on) is what the code does:
+      // alone, the effect bounds dt_FE or leaves it at the 1e300 of no bound.
+      CHECK((dt_fe < 1e100) == entry.limits_step);
+      double mass = 0, mom_x = 0, mom_y = 0, scale = 0;
       for (std::size_t k = 0; k < L.n; ++k) {
-        mom_x += 0.5 * lambda * y[L.px() + k];
-        mom_y += 0.5 * lambda * y[L.py() + k];
+        mass += f[L.nu() + k];
+        mom_x += f[L.px() + k];
+        mom_y += f[L.py() + k];
+        scale += std::abs(f[L.nu() + k]) + std::abs(f[L.px() + k]) + std::abs(f[L.py() + k]) +
+                 std::abs(f[L.theta() + k]);
       }
+      // The frame term -(lambda/2) p changes the reduced momentum (cooling only): subtract it.
+      if (entry.name == "cooling") {
+        const double lambda = s.frame->lambda(10.0);
+        for (std::size_t k = 0; k < L.n; ++k) {
+          mom_x += 0.5 * lambda * y[L.px() + k];
+          mom_y += 0.5 * lambda * y[L.py() + k];
+        }
+      }
+      CHECK(std::abs(mass) <= 1e-13 * scale);
+      CHECK(std::abs(mom_x) <= 1e-13 * scale);
+      CHECK(std::abs(mom_y) <= 1e-13 * scale);
+      // At the HCS (nu = Theta = 1, w = 0) every tendency vanishes (with cooling, because
+      // the frame cancels it exactly).
+      std::vector<double> hcs;
+      hydro::set_initial_state(s.rhs->grid(), {}, hcs);
+      s.rhs->evaluate(10.0, hcs.data(), f.data());
+      double worst = 0;
+      for (std::size_t i = 0; i + 1 < f.size(); ++i) worst = std::max(worst, std::abs(f[i]));
+      CHECK(worst <= 1e-15);
     }
-    CHECK(std::abs(mass) <= 1e-13 * scale);
-    CHECK(std::abs(mom_x) <= 1e-13 * scale);
-    CHECK(std::abs(mom_y) <= 1e-13 * scale);
-    // At the HCS (nu = Theta = 1, w = 0) every tendency vanishes (with cooling, because
-    // the frame cancels it exactly).
-    std::vector<double> hcs;
-    hydro::set_initial_state(s.rhs->grid(), {}, hcs);
-    s.rhs->evaluate(10.0, hcs.data(), f.data());
-    double worst = 0;
-    for (std::size_t i = 0; i + 1 < f.size(); ++i) worst = std::max(worst, std::abs(f[i]));
-    CHECK(worst <= 1e-15);
-  }
 }
 
 TEST_CASE("viscous heating is non-negative; cooling and heat conduction never create heat overall",
           "[unit]") {
-  for (const std::string name : {"viscous_heating", "cooling", "heat_conduction"}) {
-    INFO(name);
-    Setup s(16, 16, 300.0, {name});
-    const auto& L = s.rhs->layout();
-    auto y = s.initial(noise(5.0, 11));
-    for (std::size_t k = 0; k < L.n; ++k) y[L.theta() + k] = 1.0 + 0.5 * std::cos(0.3 * k);
-    std::vector<double> f(y.size());
-    s.rhs->evaluate(0.0, y.data(), f.data());
-    double total = 0;  // d/dtau of sum nu Theta (nu does not change under these effects)
-    for (std::size_t k = 0; k < L.n; ++k) {
-      if (name == "viscous_heating") CHECK(f[L.theta() + k] >= 0.0);
-      total += y[L.nu() + k] * f[L.theta() + k];
+  for (const std::string name : {"viscous_heating", "cooling", "heat_conduction"})
+    for (const auto model : {hydro::TransportModel::kPrl2004, hydro::TransportModel::kEnskog}) {
+      INFO(name << ", transport model " << static_cast<int>(model));
+      hydro::TransportParams tp;
+      tp.model = model;
+      Setup s(16, 16, 300.0, {name}, "viscoelastic", tp);
+      const auto& L = s.rhs->layout();
+      auto y = s.initial(noise(5.0, 11));
+      for (std::size_t k = 0; k < L.n; ++k) y[L.theta() + k] = 1.0 + 0.5 * std::cos(0.3 * k);
+      std::vector<double> f(y.size());
+      s.rhs->evaluate(0.0, y.data(), f.data());
+      double total = 0;  // d/dtau of sum nu Theta (nu does not change under these effects)
+      for (std::size_t k = 0; k < L.n; ++k) {
+        if (name == "viscous_heating") CHECK(f[L.theta() + k] >= 0.0);
+        total += y[L.nu() + k] * f[L.theta() + k];
+      }
+      // Cooling includes the frame's +Theta |lambda| in reduced units: check the physical
+      // loss instead: d/dtau (T_h sum nu Theta) / T_h = total + lambda sum nu Theta.
+      if (name == "cooling") {
+        double heat = 0;
+        for (std::size_t k = 0; k < L.n; ++k) heat += y[L.nu() + k] * y[L.theta() + k];
+        CHECK(total + s.frame->lambda(0.0) * heat < 0.0);
+      } else if (name == "viscous_heating") {
+        CHECK(total > 0.0);
+      } else {
+        // Conduction conserves sum nu Theta exactly ((4/nu) div(...) weighted by nu telescopes).
+        CHECK(std::abs(total) < 1e-12);
+      }
     }
-    // Cooling includes the frame's +Theta |lambda| in reduced units: check the physical
-    // loss instead: d/dtau (T_h sum nu Theta) / T_h = total + lambda sum nu Theta.
-    if (name == "cooling") {
-      double heat = 0;
-      for (std::size_t k = 0; k < L.n; ++k) heat += y[L.nu() + k] * y[L.theta() + k];
-      CHECK(total + s.frame->lambda(0.0) * heat < 0.0);
-    } else if (name == "viscous_heating") {
-      CHECK(total > 0.0);
-    } else {
-      // Conduction conserves sum nu Theta exactly ((4/nu) div(...) weighted by nu telescopes).
-      CHECK(std::abs(total) < 1e-12);
-    }
-  }
 }
 
 TEST_CASE("mass and momentum are conserved to round-off over a long noisy run", "[stability]") {
@@ -178,49 +185,53 @@ TEST_CASE("a forward-Euler step of dt_FE makes no new extremum through the diffu
   auto at = [&](int i, int j) {
     return static_cast<std::size_t>((j + ny) % ny) * nx + static_cast<std::size_t>((i + nx) % nx);
   };
-  for (const char* effect : {"heat_conduction", "viscosity"}) {
-    INFO(effect);
-    Setup s(nx, ny, 30.0, {effect});
-    const auto& L = s.rhs->layout();
-    std::vector<double> y(L.size(), 0.0), f(L.size());
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const bool dense = (i + j) % 2 == 0;
-        y[L.nu() + at(i, j)] = dense ? log_uniform(1.0, 4.0) : log_uniform(0.005, 0.05);
-        y[L.theta() + at(i, j)] = dense ? log_uniform(10.0, 100.0) : log_uniform(1e-3, 1e-2);
-      }
-    std::vector<double> wx(L.n);  // w_x on x-faces: face (i, j) between cells (i-1, j), (i, j)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        wx[at(i, j)] = u(rng) - 0.5;
-        y[L.px() + at(i, j)] =
-            wx[at(i, j)] * 0.5 * (y[L.nu() + at(i, j)] + y[L.nu() + at(i - 1, j)]);
-      }
-    double dt_fe = 0.0;
-    s.rhs->evaluate(0.0, y.data(), f.data(), hydro::Which::kAll, &dt_fe);
-    REQUIRE(dt_fe > 0.0);
-    int violations = 0;
-    double worst = 0.0;  // largest step out of the stencil's range, relative to the range
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const auto k = at(i, j);
-        const bool heat = std::string(effect) == "heat_conduction";
-        const std::size_t off = heat ? L.theta() : L.px();
-        auto value = [&](std::size_t q) { return heat ? y[L.theta() + q] : wx[q]; };
-        const double nu_face = heat ? 1.0 : 0.5 * (y[L.nu() + k] + y[L.nu() + at(i - 1, j)]);
-        const double next = value(k) + dt_fe * f[off + k] / nu_face;
-        double lo = value(k), hi = value(k);
-        for (auto q : {at(i + 1, j), at(i - 1, j), at(i, j + 1), at(i, j - 1)}) {
-          lo = std::min(lo, value(q));
-          hi = std::max(hi, value(q));
+  for (const char* effect : {"heat_conduction", "viscosity"})
+    for (const auto model : {hydro::TransportModel::kPrl2004, hydro::TransportModel::kEnskog}) {
+      // enskog: larger eta, kappa and a bulk viscosity (with w_y = 0 still a 5-point stencil).
+      INFO(effect << ", transport model " << static_cast<int>(model));
+      hydro::TransportParams tp;
+      tp.model = model;
+      Setup s(nx, ny, 30.0, {effect}, "viscoelastic", tp);
+      const auto& L = s.rhs->layout();
+      std::vector<double> y(L.size(), 0.0), f(L.size());
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const bool dense = (i + j) % 2 == 0;
+          y[L.nu() + at(i, j)] = dense ? log_uniform(1.0, 4.0) : log_uniform(0.005, 0.05);
+          y[L.theta() + at(i, j)] = dense ? log_uniform(10.0, 100.0) : log_uniform(1e-3, 1e-2);
         }
-        const double out = std::max(lo - next, next - hi) / (hi - lo);
-        if (out > 1e-12) ++violations;
-        worst = std::max(worst, out);
-      }
-    INFO("dt_FE " << dt_fe << ", worst excursion " << worst << " of the stencil's range");
-    CHECK(violations == 0);
-  }
+      std::vector<double> wx(L.n);  // w_x on x-faces: face (i, j) between cells (i-1, j), (i, j)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          wx[at(i, j)] = u(rng) - 0.5;
+          y[L.px() + at(i, j)] =
+              wx[at(i, j)] * 0.5 * (y[L.nu() + at(i, j)] + y[L.nu() + at(i - 1, j)]);
+        }
+      double dt_fe = 0.0;
+      s.rhs->evaluate(0.0, y.data(), f.data(), hydro::Which::kAll, &dt_fe);
+      REQUIRE(dt_fe > 0.0);
+      int violations = 0;
+      double worst = 0.0;  // largest step out of the stencil's range, relative to the range
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const auto k = at(i, j);
+          const bool heat = std::string(effect) == "heat_conduction";
+          const std::size_t off = heat ? L.theta() : L.px();
+          auto value = [&](std::size_t q) { return heat ? y[L.theta() + q] : wx[q]; };
+          const double nu_face = heat ? 1.0 : 0.5 * (y[L.nu() + k] + y[L.nu() + at(i - 1, j)]);
+          const double next = value(k) + dt_fe * f[off + k] / nu_face;
+          double lo = value(k), hi = value(k);
+          for (auto q : {at(i + 1, j), at(i - 1, j), at(i, j + 1), at(i, j - 1)}) {
+            lo = std::min(lo, value(q));
+            hi = std::max(hi, value(q));
+          }
+          const double out = std::max(lo - next, next - hi) / (hi - lo);
+          if (out > 1e-12) ++violations;
+          worst = std::max(worst, out);
+        }
+      INFO("dt_FE " << dt_fe << ", worst excursion " << worst << " of the stencil's range");
+      CHECK(violations == 0);
+    }
 }
 
 TEST_CASE("hydro's eps_T from delta' equals the collision model's eps(v_T(T))", "[unit]") {
@@ -290,4 +301,50 @@ TEST_CASE("the transport corrections (1 + b1 delta' + b2 delta'^2) reach their e
   const double dp = 0.04;
   CHECK_THAT(zeta.transport->cooling_coefficient(dp) / plain.transport->cooling_coefficient(dp),
              Catch::Matchers::WithinRel(1.0 + b1 * dp + b2 * dp * dp, 1e-14));
+}
+
+TEST_CASE("transport model enskog: the dense Enskog eta, kappa and bulk viscosity of disks",
+          "[unit]") {
+  // Gass, J. Chem. Phys. 54, 1898 (1971), at phi = 0.2 with Henderson's g2 = 1.42578, in
+  // units of eta0 = (1/(2 sigma)) sqrt(m T/pi) and kappa0 (transport.hpp), evaluated by hand:
+  //   eta / eta0 = 1/g2 + 2 phi + (1 + 8/pi) phi^2 g2 = 1.30363,
+  //   kappa / kappa0 = 1/g2 + 3 phi + (9/4 + 4/pi) phi^2 g2 = 1.50230,
+  //   eta_b / eta0 = (16/pi) phi^2 g2 = 0.290458.
+  // The factors are relative to the paper's eta0/g2: times g2 = 1.42578.
+  const double g2 = 1.42578125;
+  hydro::TransportParams enskog;
+  enskog.model = hydro::TransportModel::kEnskog;
+  Setup s(12, 10, 60.0, {"viscosity"}, "viscoelastic", enskog), paper(12, 10, 60.0, {"viscosity"});
+  const auto f = s.transport->density_factors(1.0);
+  CHECK_THAT(f.eta, WithinRel(1.30363 * g2, 1e-5));
+  CHECK_THAT(f.kappa, WithinRel(1.50230 * g2, 1e-5));
+  CHECK_THAT(f.bulk, WithinRel(0.290458 * g2, 1e-5));
+  // prl2004 keeps 1/g^ and no bulk viscosity; at phi = 0.4 (nu = 2) Enskog's eta grows again.
+  const auto p2 = paper.transport->density_factors(2.0);
+  CHECK_THAT(p2.eta, WithinRel(1.0 / paper.transport->g_hat(2.0), 1e-14));
+  CHECK(p2.bulk == 0.0);
+  CHECK(s.transport->density_factors(2.0).eta > f.eta);
+  // The factors reach the viscosity effect: at nu = Theta = 1 a transverse wave
+  // (w_y = sin x, div w = 0) feels eta only, a longitudinal one (w_x = sin x) eta + eta_b.
+  const auto& L = s.rhs->layout();
+  const auto& g = s.rhs->grid();
+  for (const bool longitudinal : {false, true}) {
+    INFO((longitudinal ? "longitudinal" : "transverse"));
+    std::vector<double> y(L.size(), 0.0), a(y.size()), b(y.size());
+    for (std::size_t k = 0; k < L.n; ++k) {
+      const double x = 2.0 * std::numbers::pi * static_cast<double>(k % g.nx) / g.nx;
+      y[L.nu() + k] = y[L.theta() + k] = 1.0;
+      y[(longitudinal ? L.px() : L.py()) + k] = 0.1 * std::sin(x);
+    }
+    s.rhs->evaluate(0.0, y.data(), a.data(), hydro::Which::kAll);
+    paper.rhs->evaluate(0.0, y.data(), b.data(), hydro::Which::kAll);
+    const std::size_t from = longitudinal ? L.px() : L.py();
+    double num = 0.0, den = 0.0;
+    for (std::size_t k = from; k < from + L.n; ++k) {
+      num += a[k] * b[k];
+      den += b[k] * b[k];
+    }
+    REQUIRE(den > 0.0);
+    CHECK_THAT(num / den, WithinRel(longitudinal ? f.eta + f.bulk : f.eta, 1e-12));
+  }
 }

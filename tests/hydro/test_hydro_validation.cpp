@@ -90,6 +90,37 @@ TEST_CASE("hydro shear mode follows the closed form of the linear theory (paper 
   CHECK(err[1] / err[2] > 3.0);
 }
 
+TEST_CASE("hydro shear mode with the enskog transport model: eta k^2 times Gass's factor",
+          "[validation]") {
+  // The closed form of Eq. 14 with k^2 -> F k^2, F = eta_Enskog / (eta0/g2) = 1.85869 at
+  // phi = 0.2 (transport.hpp; its unit test): the larger viscosity of the dense gas. g2 held
+  // at phi_h, as in the linear analysis; 64 cells, compared with the closed form at the
+  // discrete Laplacian's k_h = (2/h) sin(k h/2) (the test above shows its second order).
+  const double k = 0.05, lx = 2.0 * std::numbers::pi / k, amp = 1e-4, F = 1.85869;
+  const double h = lx / 64, k_h = 2.0 / h * std::sin(0.5 * k * h);
+  linear::LinearCoefficients c;
+  c.delta = kDelta;
+  auto tp = linear_analysis_transport();
+  tp.model = hydro::TransportModel::kEnskog;
+  Setup s(64, 4, lx, kAllEffects, "viscoelastic", tp);
+  hydro::InitialCondition ic;
+  ic.kind = "shear_mode";
+  ic.amplitude = amp;
+  const auto r = s.run(s.initial(ic), "ssp_rk3", 1500.0, 0.8, {1});
+  REQUIRE(r.status == "completed");
+  double worst = 0.0, worst_paper = 0.0;
+  for (const auto& d : r.series) {
+    const double ref = linear::shear_closed_form(c, std::sqrt(F) * k_h, d.tau, amp);
+    worst = std::max(worst, std::abs(d.modes[0].w_perp - ref) / ref);
+    const double paper = linear::shear_closed_form(c, k, d.tau, amp);
+    worst_paper = std::max(worst_paper, std::abs(d.modes[0].w_perp - paper) / paper);
+  }
+  INFO("max relative deviation from F k_h^2: " << worst
+                                               << ", from the paper's k^2: " << worst_paper);
+  CHECK(worst < 1e-4);  // 1e-5 seen
+  CHECK(worst_paper > 0.5);
+}
+
 TEST_CASE("linearised discrete right-hand side at the HCS reproduces the paper's M_k",
           "[validation]") {
   const double k = 0.05, lx = 2.0 * std::numbers::pi / k;

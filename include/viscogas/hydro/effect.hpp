@@ -43,14 +43,16 @@ struct Fields {  // read-only views of the state
 
 struct Derived {
   std::vector<double> wx, wy, divw;  // kFaceVelocity
-  // kTransport: sqrt(Theta)/g^, which is eta^ = kappa^ at the paper's leading order; and
-  // eta^, kappa^ times the case's (1 + b1 delta' + b2 delta'^2) (transport.hpp), equal to
-  // it unless hydro.transport.eta_b1, _b2, kappa_b1 or _b2 is set.
-  std::vector<double> transport, eta, kappa;
-  std::vector<double> z;                // kEos
-  std::vector<double> g_hat;            // always: g2(phi_h nu)/g2(phi_h) (1 with g2 held)
-  std::vector<double> txx, txy, shear;  // kViscousStress (viscous_stress.hpp)
-  std::vector<double> temperature;      // kTemperature: T = T_h Theta
+  // kTransport: `transport` = sqrt(Theta)/g^, which is eta^ = kappa^ of the paper's model
+  // (prl2004; mu is built on it in every model); eta^, kappa^ of the case's transport model,
+  // times its (1 + b1 delta' + b2 delta'^2) (transport.hpp), equal to `transport` for
+  // prl2004 unless hydro.transport.eta_b1, _b2, kappa_b1 or _b2 is set; eta_bulk^, the bulk
+  // viscosity (empty unless the model has one: enskog).
+  std::vector<double> transport, eta, kappa, eta_bulk;
+  std::vector<double> z;                       // kEos
+  std::vector<double> g_hat;                   // always: g2(phi_h nu)/g2(phi_h) (1 with g2 held)
+  std::vector<double> txx, txy, shear, tbulk;  // kViscousStress (viscous_stress.hpp)
+  std::vector<double> temperature;             // kTemperature: T = T_h Theta
   std::vector<double> theta01;  // kTemperature: Theta^0.1, so delta'(T) = delta'_h Theta^0.1
 };
 

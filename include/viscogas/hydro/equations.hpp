@@ -13,10 +13,11 @@
 //   d p     /dtau = - div(p w)                                                   advection
 //                   - (1/2) grad(nu Theta Z)                                     pressure
 //                   + div(eta^ tau^(w)),  tau^_ij = d_i w_j + d_j w_i - delta_ij div w   viscosity
+//                   + grad(eta_b^ div w)                    (transport model enskog only)
 //                   - (lambda/2) p                                               frame
 //   d Theta /dtau = - w . grad Theta                                             advection
 //                   - Theta Z div w                                              pressure
-//                   + (2 eta^/nu) tau^ : grad w                                  viscous_heating
+//                   + (2 eta^/nu) tau^ : grad w  (+ (2 eta_b^/nu) (div w)^2)      viscous_heating
 //                   + (4/nu) div(kappa^ grad Theta)                              heat_conduction
 //                   + (4 mu1 delta'_h/nu) div(Theta^1.1 kappa^ nu^-1 grad nu)    density_heat_flux
 //                   - (c_zeta(T)/2) nu g^ Theta^1.5                              cooling
@@ -27,6 +28,10 @@
 //   eta^ = kappa^ = sqrt(Theta) / g^            (eta / eta_h, kappa / kappa_h),
 //   Z = 1 (eos "ideal") or 1 + (1 + eps_T) phi_h nu g2(phi_h nu) (eos "enskog"),
 //   c_zeta = zeta / omega = 4 beta delta'(T) (viscoelastic), (1 - eps0^2)/2 (constant).
+// Transport model `enskog` (hydro.transport.model; transport.hpp): eta^ and kappa^ are the
+// dense Enskog coefficients of disks over eta_h, kappa_h, sqrt(Theta) times
+// Transport::density_factors(nu), and eta_b^ is the bulk viscosity (0 in prl2004);
+// density_heat_flux keeps the kappa^ of prl2004.
 // The numbers 1/2, 2, 4 are eta_h/(m n_h omega_h l0^2) = 1/2 and kappa_h/(n_h omega_h l0^2) = 2
 // worked through the rescaling; linearised about nu = Theta = 1, w = 0 with Z = 1 and
 // g^ = 1 these equations are exactly the paper's Eqs. (Fmodes1-4).

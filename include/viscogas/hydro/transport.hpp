@@ -13,6 +13,18 @@
 //                 Sonine coefficient a2 = 0 (so that the HCS is exactly Haff's law, physics.md
 //                 s.3). The O(1 - eps0^2) corrections to eta, kappa and mu are not included.
 //   elastic:      eta, kappa; mu = zeta = 0.
+//
+// Transport model `enskog` (hydro.transport.model; docs/hydro.md, "Transport models"): the
+// same, but eta and kappa of the dense Enskog gas of disks and a bulk viscosity, all at their
+// elastic values to first Sonine order (D. M. Gass, J. Chem. Phys. 54, 1898 (1971); the d = 2
+// case of V. Garzo, J. W. Dufty, PRE 59, 5895 (1999) at alpha = 1):
+//   eta   = eta0 [1/g2 + 2 phi + (1 + 8/pi) phi^2 g2],    eta0   = (1/(2 sigma)) sqrt(m T/pi)
+//   kappa = kappa0 [1/g2 + 3 phi + (9/4 + 4/pi) phi^2 g2], kappa0 = (2/sigma) sqrt(T/(pi m))
+//   eta_b = eta0 (16/pi) phi^2 g2   (the stress gains eta_b delta_ij div u)
+// `prl2004` keeps only the first terms, eta0/g2 and kappa0/g2 (and eta_b = 0): at phi = 0.2
+// eta and kappa are 0.54 and 0.47 times Enskog's, and the md's shear waves decay at
+// Enskog's rate (docs/md.md, "Viscosity from a shear wave"). mu and zeta are those of
+// prl2004 in both models.
 
 #include <viscogas/physics/collision_model.hpp>
 #include <viscogas/physics/gas.hpp>
@@ -20,13 +32,19 @@
 namespace viscogas::hydro {
 
 enum class Eos { kIdeal, kEnskog };
+enum class TransportModel { kPrl2004, kEnskog };
 
 struct Corrections {  // relative: X (1 + b1 delta' + b2 delta'^2)
   double b1 = 0.0, b2 = 0.0;
   double factor(double dp) const { return 1.0 + dp * (b1 + b2 * dp); }
 };
 
+struct DensityFactors {
+  double eta, kappa, bulk;
+};
+
 struct TransportParams {
+  TransportModel model = TransportModel::kPrl2004;
   Eos eos = Eos::kEnskog;
   bool local_g2 = true;
   double mu1 = 1.811;  // paper, after Eq. (12)
@@ -39,6 +57,11 @@ class Transport {
   Transport(const physics::Gas& gas, const physics::CollisionModel& model, TransportParams p);
   // g^ = g2(phi_h nu)/g2(phi_h), or 1 with local_g2 = false.
   double g_hat(double nu) const;
+  // eta, kappa and eta_b over the homogeneous gas's eta_h = eta0/g2(phi_h) of prl2004 (and
+  // kappa_h), at the local density nu and T = T_h: the reduced coefficients are these times
+  // sqrt(Theta). prl2004: 1/g^, 1/g^, 0. With local_g2 = false, phi and g2 are held at phi_h.
+  DensityFactors density_factors(double nu) const;
+  bool has_bulk_viscosity() const { return p_.model == TransportModel::kEnskog; }
   // Typical restitution eps_T = eps(v_T(T)) from the local delta'(T): for the viscoelastic
   // model x = gamma v_T^(1/5) = C1 delta'(T), so eps_T = 1 - x + (3/5) x^2 (held at its
   // minimum beyond x = 5/6, as physics::ViscoelasticModel); eps0 or 1 otherwise.

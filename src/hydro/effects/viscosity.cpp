@@ -2,7 +2,9 @@
 //   d p/dtau = div(eta^ tau^),  tau^_xx = -tau^_yy = eta^ (d_x w_x - d_y w_y)   at centres,
 //                               tau^_xy = eta^_c (d_y w_x + d_x w_y)          at corners,
 // eta^_c the mean of the four cells around a corner. Flux form: total momentum unchanged.
-// eta^ includes the case's eta_b1, eta_b2 corrections (Derived::eta).
+// eta^ includes the case's eta_b1, eta_b2 corrections (Derived::eta). A transport model with
+// a bulk viscosity (enskog) adds the isotropic stress tb = eta_b^ div w at centres:
+//   d p_x/dtau += d_x tb,  d p_y/dtau += d_y tb.
 // The stress is a shared derived field (kViscousStress, src/hydro/viscous_stress.cpp):
 // computed once per evaluation for this effect and viscous_heating.
 #include <cmath>
@@ -28,6 +30,11 @@ class Viscosity final : public Effect {
       // y-face k between cells s[k] and k; its corners are k (west) and e[k] (east).
       out.py[k] += (txy_[nb.e[k]] - txy_[k]) * ihx - (txx_[k] - txx_[nb.s[k]]) * ihy;
     }
+    const auto& tb = d.tbulk;
+    for (std::size_t k = 0; k < tb.size(); ++k) {
+      out.px[k] += (tb[k] - tb[nb.w[k]]) * ihx;
+      out.py[k] += (tb[k] - tb[nb.s[k]]) * ihy;
+    }
   }
 
   // The forward-Euler bound of this stencil: a face velocity's own coefficient in add()
@@ -37,6 +44,8 @@ class Viscosity final : public Effect {
                  StabilityRates& r) const override {
     const auto& nb = c.nb;
     const auto& eta = d.eta;
+    const auto& eb = d.eta_bulk;
+    auto bulk = [&](std::size_t k) { return eb.empty() ? 0.0 : eb[k]; };
     const double ax = 1.0 / (c.grid.hx * c.grid.hx), ay = 1.0 / (c.grid.hy * c.grid.hy);
     auto corner = [&](std::size_t k) {  // eta^ at the lower-left corner of cell k
       return 0.25 * (eta[k] + eta[nb.w[k]] + eta[nb.s[k]] + eta[nb.s[nb.w[k]]]);
@@ -44,10 +53,12 @@ class Viscosity final : public Effect {
     double m = 0.0;
     for (std::size_t k = 0; k < c.grid.cells(); ++k) {
       const double ck = corner(k);
-      const double x_face = (ax * (eta[k] + eta[nb.w[k]]) + ay * (corner(nb.n[k]) + ck)) /
-                            (0.5 * (f.nu[k] + f.nu[nb.w[k]]));
-      const double y_face = (ay * (eta[k] + eta[nb.s[k]]) + ax * (corner(nb.e[k]) + ck)) /
-                            (0.5 * (f.nu[k] + f.nu[nb.s[k]]));
+      const double x_face =
+          (ax * (eta[k] + eta[nb.w[k]] + bulk(k) + bulk(nb.w[k])) + ay * (corner(nb.n[k]) + ck)) /
+          (0.5 * (f.nu[k] + f.nu[nb.w[k]]));
+      const double y_face =
+          (ay * (eta[k] + eta[nb.s[k]] + bulk(k) + bulk(nb.s[k])) + ax * (corner(nb.e[k]) + ck)) /
+          (0.5 * (f.nu[k] + f.nu[nb.s[k]]));
       m = std::max(m, std::max(x_face, y_face));
     }
     r.diffusivity = std::max(r.diffusivity, m / (2.0 * (ax + ay)));

@@ -1,6 +1,7 @@
 // viscous_heating: the heat produced by viscous dissipation (paper Eq. 6, third term).
 //   d Theta/dtau = (2/nu) tau^ : grad w = (2/nu) [ eta^ (d_x w_x - d_y w_y)^2 + eta^_c s^2 ],
 // s = d_y w_x + d_x w_y at corners, eta^_c s^2 averaged from the four corners of a cell.
+// With a bulk viscosity (enskog) also + (2/nu) eta_b^ (div w)^2 = (2/nu) tb div w.
 // Non-negative by construction. The factor 2 is eta_h v_h^2 / (n_h T_h omega_h l0^2 / 2).
 #include <viscogas/hydro/effect.hpp>
 
@@ -25,6 +26,8 @@ class ViscousHeating final : public Effect {
                                     txy_[nb.n[k]] * shear_[nb.n[k]] + txy_[ne] * shear_[ne]);
       out.theta[k] += 2.0 / f.nu[k] * (txx_[k] * (a - b) + corner);
     }
+    const auto& tb = d.tbulk;
+    for (std::size_t k = 0; k < tb.size(); ++k) out.theta[k] += 2.0 / f.nu[k] * tb[k] * d.divw[k];
   }
 };
 
