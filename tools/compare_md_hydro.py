@@ -4,7 +4,9 @@
 usage: /usr/bin/python3 tools/compare_md_hydro.py MD_DIR HYDRO_DIR [--png FILE] [--json FILE]
 
 MD_DIR holds an md run and HYDRO_DIR a hydro run (results.h5 in each) of the same gas:
-the same gas.* and collision.* keys (else it refuses, naming the keys). It prints, and
+the same gas.* and collision.* keys (else it refuses, naming the keys). It names hydro's
+transport model (prl2004 makes the vortex phase last ~10x longer than the md's; enskog
+follows the md: docs/md-vs-hydro.md). It prints, and
 writes to --json (default HYDRO_DIR/../compare-md-hydro.json):
 
   - at physical times t = 10, 100, ... (decades within both runs): E/E0, E/E_HCS(t) (the
@@ -95,7 +97,10 @@ def main():
                      "hydro": {"E_over_E0": log_interp(t, ht, hE), "E_over_E_HCS": log_interp(t, ht, hR),
                                "collisions": float(np.interp(t, ht, hC))}})
         t *= 10.0
-    print(f"{args.md_dir} (md) against {args.hydro_dir} (hydro), at equal physical time t "
+    # hydro's transport model decides how long the vortex phase lasts (docs/md-vs-hydro.md).
+    transport = tomllib.loads(text(hd.attrs["resolved_case"]))["hydro"]["transport"]["model"]
+    print(f"{args.md_dir} (md) against {args.hydro_dir} (hydro, transport model {transport}), "
+          "at equal physical time t "
           "(units sigma sqrt(m/T0)):")
     print(f"{'t':>9} | {'md E/E0':>10} {'E/E_HCS':>9} {'C':>8} | {'hydro E/E0':>10} {'E/E_HCS':>9} {'C':>8}")
     for r in rows:
@@ -134,6 +139,7 @@ def main():
             print(f"  md C = {v['md_collisions']:.0f}, t = {v['time']:.3g}: md {v['md']:.3g}, {h}")
 
     out_json.write_text(json.dumps({"md_dir": str(args.md_dir), "hydro_dir": str(args.hydro_dir),
+                                    "hydro_transport_model": transport,
                                     "at_time": rows, "peak_E_over_E_HCS": peaks, "ends": ends,
                                     "density_variance": variance}, indent=2) + "\n")
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
@@ -147,7 +153,8 @@ def main():
     ax2.set_xlabel("t  [sigma sqrt(m/T0)]")
     ax2.set_ylabel("collisions per particle C")
     ax2.legend()
-    fig.suptitle(f"{text(md.attrs['case'])} against {text(hd.attrs['case'])}, equal physical time")
+    fig.suptitle(f"{text(md.attrs['case'])} against {text(hd.attrs['case'])} (transport model "
+                 f"{transport}), equal physical time")
     fig.tight_layout()
     fig.savefig(png, dpi=110)
     print(f"wrote {png} and {out_json}")

@@ -111,6 +111,7 @@ expect 1 "holds a run of the hydro module: use tools/plot_hydro.py" -- /usr/bin/
 expect 0 "" -- "$bin" run prl2004-hd --quiet --set gas.N=1000 --set hydro.nx=8 --set hydro.ny=8 --set hydro.end.value=20 --out "$tmp/h8"
 expect 0 "md: E/E_HCS(t) peaks at" -- /usr/bin/python3 "$tools/compare_md_hydro.py" "$tmp/m" "$tmp/h8" --png "$tmp/cmp.png" --json "$tmp/cmp.json"
 also "    1e+01 |"
+also "(hydro, transport model prl2004)"
 [ -s "$tmp/cmp.png" ] && [ -s "$tmp/cmp.json" ] || { echo "FAIL: compare_md_hydro.py wrote no PNG or JSON"; fail=1; }
 expect 1 "not of the same gas (gas.N = 1000 against 100000)" -- /usr/bin/python3 "$tools/compare_md_hydro.py" "$tmp/m" "$tmp/h"
 expect 1 "holds a run of the hydro module, not md" -- /usr/bin/python3 "$tools/compare_md_hydro.py" "$tmp/h8" "$tmp/h8"
