@@ -9,6 +9,7 @@
 #include <viscogas/cases/case_physics.hpp>
 #include <viscogas/io/output_dir.hpp>
 #include <viscogas/linear/study.hpp>
+#include <viscogas/physics/gas.hpp>
 
 namespace viscogas::app {
 
@@ -22,6 +23,13 @@ void run_linear(const cases::CaseDocument& c, const RunOptions& opts, const io::
   if (c.has("collision.q0")) s.coefficients.q0 = c.get_float("collision.q0");
   if (c.has("collision.mu1")) s.coefficients.mu1 = c.get_float("collision.mu1");
   s.coefficients.frozen = c.get_string("linear.coefficients") == "frozen";
+  if (c.get_string("linear.transport.model") == "enskog") {
+    // The Enskog coefficients over the paper's eta0/g2, kappa0/g2 (modes.hpp).
+    const auto e = physics::enskog_disk_transport(gas.phi);
+    s.coefficients.eta_factor = gas.g2() * e.eta;
+    s.coefficients.kappa_factor = gas.g2() * e.kappa;
+    s.coefficients.bulk_factor = gas.g2() * e.bulk;
+  }
   s.system = c.get_string("linear.system") == "shear" ? linear::LinearSystem::kShear
                                                       : linear::LinearSystem::kModes;
 
@@ -69,7 +77,11 @@ void run_linear(const cases::CaseDocument& c, const RunOptions& opts, const io::
                      {"q0", s.coefficients.q0},
                      {"beta", s.coefficients.beta()},
                      {"mu1", s.coefficients.mu1},
-                     {"frozen", s.coefficients.frozen}};
+                     {"frozen", s.coefficients.frozen},
+                     {"transport_model", c.get_string("linear.transport.model")},
+                     {"eta_factor", s.coefficients.eta_factor},
+                     {"kappa_factor", s.coefficients.kappa_factor},
+                     {"bulk_factor", s.coefficients.bulk_factor}};
   j["k_perp_star"] = r.k_perp_star;
   const std::vector<std::string> names = s.system == linear::LinearSystem::kShear
                                              ? std::vector<std::string>{"w_perp"}
@@ -105,12 +117,16 @@ void run_linear(const cases::CaseDocument& c, const RunOptions& opts, const io::
   }
   j["modes"] = modes;
   nlohmann::json kp = nlohmann::json::array();
+  // The paper's Eq. (kparal) approximates the root of its own model (prl2004): compared with
+  // the root of another model's determinant, the ratio would say nothing (null).
+  const bool paper_model = c.get_string("linear.transport.model") == "prl2004";
   for (const auto& row : r.k_par)
     kp.push_back({{"tau", row.tau},
                   {"det_root", row.root},
                   {"expanded_det_root", row.expanded},
                   {"paper_eq_kparal", row.paper},
-                  {"paper_over_root", row.paper / row.root}});
+                  {"paper_over_root",
+                   paper_model ? nlohmann::json(row.paper / row.root) : nlohmann::json()}});
   j["k_par_star"] = kp;
   j["cvode_settings"] = {{"integrator", c.get_string("linear.integrator")},
                          {"rtol", s.cvode.rtol},

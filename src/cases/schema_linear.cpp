@@ -37,6 +37,14 @@ void add_linear_schema(Schema& s) {
                .default_toml = "\"time_dependent\"",
                .choices = {"time_dependent", "frozen"},
                .when = {linear}});
+  k.push_back({.path = "linear.transport.model",
+               .type = ValueType::kString,
+               .description =
+                   "\"prl2004\": the paper's equations; \"enskog\": the dense Enskog "
+                   "viscosity, bulk viscosity and heat conductivity of disks (modes.hpp)",
+               .default_toml = "\"prl2004\"",
+               .choices = {"prl2004", "enskog"},
+               .when = {linear}});
   k.push_back({.path = "linear.tau_end",
                .type = ValueType::kFloat,
                .description = "final dimensionless time tau",

@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <viscogas/hydro/transport.hpp>
 
 namespace viscogas::hydro {
@@ -29,11 +28,9 @@ DensityFactors Transport::density_factors(double nu) const {
     const double f = 1.0 / g_hat(nu);
     return {f, f, 0.0};
   }
-  const double phi = p_.local_g2 ? gas_.phi * nu : gas_.phi;
-  const double g2 = p_.local_g2 ? physics::contact_value_g2(phi) : g2h_;
-  const double pi = std::numbers::pi, c = phi * phi * g2;
-  return {g2h_ * (1.0 / g2 + 2.0 * phi + (1.0 + 8.0 / pi) * c),
-          g2h_ * (1.0 / g2 + 3.0 * phi + (2.25 + 4.0 / pi) * c), g2h_ * (16.0 / pi) * c};
+  // Gas's coefficients (physics::enskog_disk_transport) over eta0/g2h: times g2h.
+  const auto e = physics::enskog_disk_transport(p_.local_g2 ? gas_.phi * nu : gas_.phi);
+  return {g2h_ * e.eta, g2h_ * e.kappa, g2h_ * e.bulk};
 }
 
 double Transport::compressibility(double nu, double eps_t) const {

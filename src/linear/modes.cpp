@@ -20,35 +20,37 @@ double LinearCoefficients::hcs_growth(double tau) const {
 }
 
 double shear_rate(const LinearCoefficients& c, double k, double tau) {
-  return c.hcs_growth(tau) - k * k;
+  return c.hcs_growth(tau) - c.eta_factor * k * k;
 }
 
 Matrix3 mode_matrix(const LinearCoefficients& c, double k, double tau) {
   const double d = c.delta_prime(tau);
   const double b = c.beta();
+  const double k2 = k * k;
   Matrix3 m;
-  m << 0.0, 0.0, -k,                                                           //
-      -(4.0 * c.mu1 * k * k + 2.0 * b) * d, -(4.0 * k * k + 1.2 * b * d), -k,  //
-      0.5 * k, 0.5 * k, b * d - k * k;
+  m << 0.0, 0.0, -k,                                                                      //
+      -(4.0 * c.mu1 * k2 + 2.0 * b) * d, -(4.0 * c.kappa_factor * k2 + 1.2 * b * d), -k,  //
+      0.5 * k, 0.5 * k, b * d - (c.eta_factor + c.bulk_factor) * k2;
   return m;
 }
 
 double shear_closed_form(const LinearCoefficients& c, double k, double tau, double w0) {
   if (c.frozen) return w0 * std::exp(shear_rate(c, k, 0.0) * tau);
-  return w0 * std::pow(1.0 + 0.4 * c.q0 * c.delta * tau, 5.0) * std::exp(-k * k * tau);
+  return w0 * std::pow(1.0 + 0.4 * c.q0 * c.delta * tau, 5.0) *
+         std::exp(-c.eta_factor * k * k * tau);
 }
 
 double k_perp_star(const LinearCoefficients& c) {
-  return std::sqrt(2.0 * c.q0 * c.delta);
+  return std::sqrt(2.0 * c.q0 * c.delta / c.eta_factor);
 }
 
 double shear_tau_star(const LinearCoefficients& c, double k) {
-  return 5.0 / (k * k) - 5.0 / (2.0 * c.q0 * c.delta);
+  return 5.0 / (c.eta_factor * k * k) - 5.0 / (2.0 * c.q0 * c.delta);
 }
 
 double shear_maximum(const LinearCoefficients& c, double k, double w0) {
-  const double a = 2.0 * c.q0 * c.delta;
-  return w0 * std::pow(a / (k * k * std::numbers::e), 5.0) * std::exp(5.0 * k * k / a);
+  const double a = 2.0 * c.q0 * c.delta, k2 = c.eta_factor * k * k;
+  return w0 * std::pow(a / (k2 * std::numbers::e), 5.0) * std::exp(5.0 * k2 / a);
 }
 
 Vector3 modes_matrix_exponential(const LinearCoefficients& c, double k, double tau,
@@ -81,7 +83,7 @@ double k_par_star_paper(const LinearCoefficients& c, double tau) {
 
 double k_par_star_expanded(const LinearCoefficients& c, double tau) {
   const double d = c.delta_prime(tau);
-  return std::sqrt(c.beta() * d / (5.0 * (1.0 - c.mu1 * d)));
+  return std::sqrt(c.beta() * d / (5.0 * (c.kappa_factor - c.mu1 * d)));
 }
 
 }  // namespace viscogas::linear

@@ -10,6 +10,12 @@ double contact_value_g2(double phi) {
   return (1.0 - 7.0 * phi / 16.0) / ((1.0 - phi) * (1.0 - phi));
 }
 
+EnskogDiskTransport enskog_disk_transport(double phi) {
+  const double g2 = contact_value_g2(phi), c = phi * phi * g2;
+  return {1.0 / g2 + 2.0 * phi + (1.0 + 8.0 / pi) * c, 1.0 / g2 + 3.0 * phi + (2.25 + 4.0 / pi) * c,
+          (16.0 / pi) * c};
+}
+
 double Gas::number_density() const {
   return 4.0 * phi / (pi * sigma * sigma);
 }

@@ -61,6 +61,17 @@ TEST_CASE("CVODE shear mode vs closed form (paper Eq. 14), time-dependent delta'
   }
 }
 
+TEST_CASE("CVODE shear mode vs closed form, transport model enskog", "[validation]") {
+  // The closed form with k^2 -> F_eta k^2 (modes.hpp), F_eta = 1.858691 at phi = 0.2.
+  auto s = base(LinearSystem::kShear, kPaperDelta, false);
+  s.coefficients.eta_factor = 1.858691;
+  s.coefficients.kappa_factor = 2.141958;
+  s.coefficients.bulk_factor = 0.414129;
+  s.k = {0.05, 0.09};
+  s.tau_end = 1500.0;
+  check_convergence(sweep(s, kRtols));
+}
+
 TEST_CASE("CVODE shear mode vs closed form, frozen coefficients", "[validation]") {
   auto s = base(LinearSystem::kShear, kPaperDelta, true);
   s.k = {0.05, 0.2};

@@ -108,3 +108,32 @@ TEST_CASE("elastic limit: no critical wavenumber, every mode decays or oscillate
     CHECK(es.eigenvalues().real().maxCoeff() <= 1e-15);
   }
 }
+
+TEST_CASE("transport model enskog: k_perp* and k_par* of the dense Enskog coefficients", "[unit]") {
+  // F_eta = 1.858691, F_kappa = 2.141958, F_b = 0.414129 at phi = 0.2 (physics/gas.hpp,
+  // Gass 1971, times g2 = 1.4257812). k_perp* = sqrt(2 q0 delta / F_eta) = 0.13156 / 1.36334;
+  // k_par*^2 = beta d' / (5 (F_kappa - mu1 d')), and det M vanishes there.
+  auto c = paper();
+  const double k_paper = k_perp_star(c);
+  c.eta_factor = 1.858691;
+  c.kappa_factor = 2.141958;
+  c.bulk_factor = 0.414129;
+  CHECK_THAT(k_perp_star(c), WithinRel(k_paper / std::sqrt(1.858691), 1e-12));
+  CHECK_THAT(k_perp_star(c), WithinAbs(0.09650, 5e-5));
+  CHECK_THAT(shear_rate(c, k_perp_star(c), 0.0), WithinAbs(0.0, 1e-15));
+  const double k = 0.05, ts = shear_tau_star(c, k), h = 1e-3 * ts;
+  CHECK(shear_closed_form(c, k, ts, 1.0) > shear_closed_form(c, k, ts - h, 1.0));
+  CHECK(shear_closed_form(c, k, ts, 1.0) > shear_closed_form(c, k, ts + h, 1.0));
+  CHECK_THAT(shear_maximum(c, k, 1.0), WithinRel(shear_closed_form(c, k, ts, 1.0), 1e-12));
+  for (double tau : {0.0, 1e3, 1e5}) {
+    INFO("tau = " << tau);
+    const double kp = k_par_star_root(c, tau);
+    CHECK_THAT(kp, WithinRel(k_par_star_expanded(c, tau), 1e-12));
+    CHECK(std::abs(mode_matrix(c, kp, tau).determinant()) < 1e-12 * std::pow(kp, 4));
+    const double d = c.delta_prime(tau);
+    CHECK_THAT(kp, WithinRel(std::sqrt(c.beta() * d / (5.0 * (2.141958 - c.mu1 * d))), 1e-12));
+  }
+  // The longitudinal viscosity is eta + eta_b: the (W, W) entry.
+  CHECK_THAT(mode_matrix(c, 0.1, 0.0)(2, 2),
+             WithinRel(c.hcs_growth(0.0) - (1.858691 + 0.414129) * 0.01, 1e-14));
+}

@@ -27,3 +27,17 @@ TEST_CASE("collision frequency scales as sqrt(T); EOS is linear in T", "[unit]")
   CHECK_THAT(dilute.g2(), WithinRel(1.0, 1e-8));
   CHECK_THAT(dilute.compressibility(1.0), WithinRel(1.0, 1e-8));
 }
+
+TEST_CASE("dense Enskog transport of disks: Gass's coefficients, and the dilute limit", "[unit]") {
+  // Gass, J. Chem. Phys. 54, 1898 (1971), evaluated by hand at phi = 0.2 (g2 = 1.4257812):
+  // eta/eta0 = 1.30363, kappa/kappa0 = 1.50230, eta_b/eta0 = 0.290458 (gas.hpp).
+  const auto e = viscogas::physics::enskog_disk_transport(0.2);
+  CHECK_THAT(e.eta, WithinRel(1.30363, 1e-5));
+  CHECK_THAT(e.kappa, WithinRel(1.50230, 1e-5));
+  CHECK_THAT(e.bulk, WithinRel(0.290458, 1e-5));
+  // phi -> 0: the dilute gas (eta0, kappa0, no bulk viscosity).
+  const auto d = viscogas::physics::enskog_disk_transport(1e-9);
+  CHECK_THAT(d.eta, WithinRel(1.0, 1e-8));
+  CHECK_THAT(d.kappa, WithinRel(1.0, 1e-8));
+  CHECK(d.bulk < 1e-17);
+}

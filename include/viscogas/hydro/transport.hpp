@@ -15,16 +15,12 @@
 //   elastic:      eta, kappa; mu = zeta = 0.
 //
 // Transport model `enskog` (hydro.transport.model; docs/hydro.md, "Transport models"): the
-// same, but eta and kappa of the dense Enskog gas of disks and a bulk viscosity, all at their
-// elastic values to first Sonine order (D. M. Gass, J. Chem. Phys. 54, 1898 (1971); the d = 2
-// case of V. Garzo, J. W. Dufty, PRE 59, 5895 (1999) at alpha = 1):
-//   eta   = eta0 [1/g2 + 2 phi + (1 + 8/pi) phi^2 g2],    eta0   = (1/(2 sigma)) sqrt(m T/pi)
-//   kappa = kappa0 [1/g2 + 3 phi + (9/4 + 4/pi) phi^2 g2], kappa0 = (2/sigma) sqrt(T/(pi m))
-//   eta_b = eta0 (16/pi) phi^2 g2   (the stress gains eta_b delta_ij div u)
-// `prl2004` keeps only the first terms, eta0/g2 and kappa0/g2 (and eta_b = 0): at phi = 0.2
-// eta and kappa are 0.54 and 0.47 times Enskog's, and the md's shear waves decay at
-// Enskog's rate (docs/md.md, "Viscosity from a shear wave"). mu and zeta are those of
-// prl2004 in both models.
+// same, but eta and kappa of the dense Enskog gas of disks and a bulk viscosity eta_b (the
+// stress gains eta_b delta_ij div u), all at their elastic values to first Sonine order
+// (physics::enskog_disk_transport, gas.hpp: Gass 1971). `prl2004` keeps only their first
+// terms, eta0/g2 and kappa0/g2 (eta_b = 0): at phi = 0.2 eta and kappa are 0.54 and 0.47
+// times Enskog's, and the md's shear waves decay at 1.05-1.10 times Enskog's rate (docs/md.md,
+// "Viscosity from a shear wave"). mu and zeta are those of prl2004 in both models.
 
 #include <viscogas/physics/collision_model.hpp>
 #include <viscogas/physics/gas.hpp>

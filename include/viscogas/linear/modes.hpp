@@ -18,6 +18,14 @@
 //
 // Symbols: beta = 2^(9/10) q0 (paper, after Eq. 12), mu1 = 1.811 (paper, ibid.),
 // delta = (gamma/C1)(T0/m)^(1/10) of the viscoelastic model (delta = 0: elastic limit).
+//
+// Transport model (linear.transport.model): the equations above are the paper's, `prl2004`.
+// `enskog` (the dense Enskog coefficients of disks that the md follows, physics/gas.hpp,
+// docs/linear.md) multiplies the shear viscosity's k^2 by F_eta, the longitudinal one's by
+// F_eta + F_b (bulk viscosity) and the heat conduction's 4 k^2 by F_kappa, each the Enskog
+// coefficient over the paper's at phi_h (F_eta = 1.859, F_b = 0.414, F_kappa = 2.142 at
+// phi = 0.2); mu1 and the cooling are unchanged. The closed forms below take
+// k^2 -> F_eta k^2 and det M_k the factors; the paper's Eq. (kparal) is of prl2004 only.
 
 #include <Eigen/Dense>
 
@@ -29,6 +37,8 @@ struct LinearCoefficients {
   double mu1 = 1.811;  // paper, after Eq. (12)
   // Frozen coefficients: delta' held at its tau = 0 value 2^(1/10) delta.
   bool frozen = false;
+  // Transport relative to the paper's (prl2004: 1, 1, 0): F_eta, F_kappa, F_b above.
+  double eta_factor = 1.0, kappa_factor = 1.0, bulk_factor = 0.0;
 
   double beta() const;                   // 2^(9/10) q0
   double delta_prime(double tau) const;  // delta'(tau) (or its frozen value)
@@ -38,19 +48,19 @@ struct LinearCoefficients {
 using Matrix3 = Eigen::Matrix3d;
 using Vector3 = Eigen::Vector3d;
 
-// Growth rate of the shear mode, beta delta'(tau) - k^2.
+// Growth rate of the shear mode, beta delta'(tau) - F_eta k^2.
 double shear_rate(const LinearCoefficients& c, double k, double tau);
 // The matrix M_k(tau) of the real 3x3 system above.
 Matrix3 mode_matrix(const LinearCoefficients& c, double k, double tau);
 
 // --- closed forms (shear mode; paper Eq. 14 and the text after it) --------------------------
-// w_perp(tau) = w_perp(0) [1 + 2 q0 delta tau/5]^5 exp(-k^2 tau); for frozen coefficients
-// w_perp(0) exp((beta delta'(0) - k^2) tau).
+// w_perp(tau) = w_perp(0) [1 + 2 q0 delta tau/5]^5 exp(-F_eta k^2 tau); for frozen
+// coefficients w_perp(0) exp((beta delta'(0) - F_eta k^2) tau).
 double shear_closed_form(const LinearCoefficients& c, double k, double tau, double w0);
-// k_perp* = sqrt(2 q0 delta).
+// k_perp* = sqrt(2 q0 delta / F_eta).
 double k_perp_star(const LinearCoefficients& c);
-// For k < k_perp*: tau* = 5/k^2 - 5/(2 q0 delta) and
-// w_max = w0 [2 q0 delta / (k^2 e)]^5 exp(5 k^2 / (2 q0 delta)).
+// For k < k_perp*: tau* = 5/(F_eta k^2) - 5/(2 q0 delta) and
+// w_max = w0 [2 q0 delta / (F_eta k^2 e)]^5 exp(5 F_eta k^2 / (2 q0 delta)).
 double shear_tau_star(const LinearCoefficients& c, double k);
 double shear_maximum(const LinearCoefficients& c, double k, double w0);
 
@@ -63,12 +73,14 @@ Vector3 modes_matrix_exponential(const LinearCoefficients& c, double k, double t
 // Root in k > 0 of det M_k(tau) = 0, found numerically by bracketing and bisection on
 // det M_k / k^2 (k = 0 is a trivial double root). Returns NaN if delta = 0 (no root).
 double k_par_star_root(const LinearCoefficients& c, double tau);
-// The paper's closed-form approximation, Eq. (kparal):
+// The paper's closed-form approximation, Eq. (kparal) (of prl2004; the factors ignored):
 //   k_par*(tau) ~ (1/(4 sqrt 5)) (2^(1/10) beta delta)^(1/2) [1 + 2 q0 delta tau/5]^(-1/2).
 double k_par_star_paper(const LinearCoefficients& c, double tau);
-// The determinant of M expanded by hand: det M = -(k^2/2) [4 k^2 (1 - mu1 d') - (4/5) beta d'],
-// so k_par*^2 = beta d' / (5 (1 - mu1 d')). Used to cross-check the numerical root; it
-// differs from the paper's Eq. (kparal) by the factor 4 sqrt(1 - mu1 d') (see docs/linear.md).
+// The determinant of M expanded by hand:
+//   det M = -(k^2/2) [4 k^2 (F_kappa - mu1 d') - (4/5) beta d'],
+// so k_par*^2 = beta d' / (5 (F_kappa - mu1 d')) (the viscosity does not enter). Used to
+// cross-check the numerical root; for prl2004 it differs from the paper's Eq. (kparal) by
+// the factor 4 sqrt(1 - mu1 d') (see docs/linear.md).
 double k_par_star_expanded(const LinearCoefficients& c, double tau);
 
 }  // namespace viscogas::linear

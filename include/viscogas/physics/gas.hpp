@@ -36,4 +36,17 @@ struct Gas {
 // Contact value g2(phi) on its own, for local densities (hydro uses phi(n)).
 double contact_value_g2(double phi);
 
+// The dense Enskog transport coefficients of elastic hard disks to first Sonine order, at
+// packing fraction phi with g2 = contact_value_g2(phi) (D. M. Gass, J. Chem. Phys. 54, 1898
+// (1971); the d = 2, alpha = 1 case of Garzo, Dufty, PRE 59, 5895 (1999)), in units of the
+// dilute eta0 = (1/(2 sigma)) sqrt(m T/pi) and kappa0 = (2/sigma) sqrt(T/(pi m)):
+//   eta   / eta0   = 1/g2 + 2 phi + (1 + 8/pi) phi^2 g2,
+//   kappa / kappa0 = 1/g2 + 3 phi + (9/4 + 4/pi) phi^2 g2,
+//   eta_b / eta0   = (16/pi) phi^2 g2   (bulk viscosity).
+// The paper's transport model keeps the first terms, 1/g2 (hydro and linear: "prl2004").
+struct EnskogDiskTransport {
+  double eta, kappa, bulk;
+};
+EnskogDiskTransport enskog_disk_transport(double phi);
+
 }  // namespace viscogas::physics
