@@ -18,6 +18,7 @@ add_executable(viscogas_tests
   hydro/test_hydro_invariants.cpp
   hydro/test_hydro_imex.cpp
   md/test_md.cpp
+  md/test_md_vs_hydro.cpp
   md/test_event_calendar.cpp)
 target_link_libraries(viscogas_tests PRIVATE viscogas_app viscogas_hydro viscogas_md Catch2::Catch2)
 target_compile_definitions(viscogas_tests PRIVATE VISCOGAS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -233,9 +233,12 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
   } else {
     auto disks = md::initial_disks(n, L, gas.sigma, gas.T0, gas.mass,
                                    static_cast<std::uint64_t>(c.get_int("seed")));
-    if (c.get_string("md.initial.kind") == "shear_mode")
-      md::add_shear_mode(disks, L, gas.T0, gas.mass, c.get_float("md.initial.amplitude"),
-                         static_cast<int>(c.get_int("md.initial.mode_index")));
+    if (const auto kind = c.get_string("md.initial.kind"); kind != "lattice")
+      md::add_velocity_wave(
+          disks, L, gas.T0, gas.mass,
+          kind == "shear_mode" ? md::VelocityWave::kShear : md::VelocityWave::kLongitudinal,
+          c.get_float("md.initial.amplitude"),
+          static_cast<int>(c.get_int("md.initial.mode_index")));
     engine = std::make_unique<md::Engine>(L, gas.sigma, gas.mass, *model, std::move(disks));
   }
   auto& e = *engine;

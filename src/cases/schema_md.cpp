@@ -40,29 +40,31 @@ void add_md_schema(Schema& s) {
        .default_toml = "0.0",
        .min = 0.0,
        .when = {md}});
-  const Condition shear{"md.initial.kind", {"shear_mode"}};
+  const Condition wave{"md.initial.kind", {"shear_mode", "longitudinal_mode"}};
   k.push_back({.path = "md.initial.kind",
                .type = ValueType::kString,
                .description = "initial state: a melted square lattice (physics.md s.7), with a "
-                              "shear flow for shear_mode",
+                              "flow wave for shear_mode and longitudinal_mode",
                .default_toml = "\"lattice\"",
-               .choices = {"lattice", "shear_mode"},
+               .choices = {"lattice", "shear_mode", "longitudinal_mode"},
                .when = {md}});
   k.push_back(
       {.path = "md.initial.amplitude",
        .type = ValueType::kFloat,
-       .description = "shear flow u_y = amplitude v_T sin(2 pi l x / L), v_T = sqrt(2 T0/m)",
+       .description =
+           "flow u_y (shear_mode) or u_x (longitudinal_mode) = amplitude v_T sin(2 pi l x / L), "
+           "v_T = sqrt(2 T0/m)",
        .min = -1.0,
        .max = 1.0,
        .min_exclusive = true,
        .max_exclusive = true,
-       .when = {md, shear}});
+       .when = {md, wave}});
   k.push_back({.path = "md.initial.mode_index",
                .type = ValueType::kInteger,
-               .description = "wave index l of the shear flow: k = 2 pi l / L along x",
+               .description = "wave index l of the flow: k = 2 pi l / L along x",
                .default_toml = "1",
                .min = 1,
-               .when = {md, shear}});
+               .when = {md, wave}});
   k.push_back(
       {.path = "output.fields_grid",
        .type = ValueType::kIntegerArray,

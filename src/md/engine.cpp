@@ -653,16 +653,17 @@ std::vector<Disk> initial_disks(std::size_t n, double box_side, double sigma, do
   return d;
 }
 
-void add_shear_mode(std::vector<Disk>& disks, double box_side, double T0, double mass,
-                    double amplitude, int mode_index) {
+void add_velocity_wave(std::vector<Disk>& disks, double box_side, double T0, double mass,
+                       VelocityWave wave, double amplitude, int mode_index) {
   const double k = 2.0 * std::numbers::pi * mode_index / box_side;
   const double a = amplitude * std::sqrt(2.0 * T0 / mass);
-  double py = 0;
+  double p = 0;
   for (auto& d : disks) {
-    d.uy += a * std::sin(k * d.x);
-    py += d.uy;
+    double& u = wave == VelocityWave::kShear ? d.uy : d.ux;
+    u += a * std::sin(k * d.x);
+    p += u;
   }
-  for (auto& d : disks) d.uy -= py / static_cast<double>(disks.size());
+  for (auto& d : disks) (wave == VelocityWave::kShear ? d.uy : d.ux) -= p / disks.size();
 }
 
 }  // namespace viscogas::md

@@ -124,6 +124,13 @@ expect 1 "did not start from a shear wave" -- /usr/bin/python3 "$tools/md_viscos
 expect 1 "holds a run of the hydro module, not md" -- /usr/bin/python3 "$tools/md_viscosity.py" "$tmp/h8"
 expect 2 "md.initial.amplitude: " -- "$bin" check md-shear-wave --set md.initial.amplitude=1.5
 expect 2 "--set md.initial.amplitude=0.1: md.initial.amplitude: this key applies only when" -- "$bin" check md-quick --set md.initial.amplitude=0.1
+# A wave in the md against hydro of the same gas (md-sound-wave, hd-sound-wave; 2000 disks).
+expect 0 "" -- "$bin" run md-sound-wave --quiet --set gas.N=2000 --set md.end.value=30 --out "$tmp/sw1"
+expect 0 "" -- "$bin" run hd-sound-wave --quiet --set gas.N=2000 --set hydro.end.value=30 --out "$tmp/hw1"
+expect 0 "hd-sound-wave (enskog): rms(hydro - md)/rms(md): rho " -- /usr/bin/python3 "$tools/compare_modes.py" --md "$tmp/sw1" --hydro "$tmp/hw1" --png "$tmp/cm.png" --json "$tmp/cm.json"
+[ -s "$tmp/cm.png" ] && [ -s "$tmp/cm.json" ] || { echo "FAIL: compare_modes.py wrote no PNG or JSON"; fail=1; }
+expect 1 "is not of the same gas" -- /usr/bin/python3 "$tools/compare_modes.py" --md "$tmp/sw1" --hydro "$tmp/h8"
+expect 1 "lacks mode 7" -- /usr/bin/python3 "$tools/compare_modes.py" --md "$tmp/sw1" --hydro "$tmp/hw1" --mode 7
 expect 2 "options of bench md" -- "$bin" bench work-precision --quick --sizes 500
 expect 0 "    2000   viscoelastic" -- "$bin" bench md --quick --sizes 500,2000
 expect 2 "not --checkpoint" -- "$bin" bench md --quick --sizes 500 --checkpoint "$tmp/m"

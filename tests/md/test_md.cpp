@@ -181,7 +181,7 @@ TEST_CASE("md elastic gas: a shear wave decays at the dense Enskog viscosity, no
   const int seeds = 4;
   for (int seed = 1; seed <= seeds; ++seed) {
     auto disks = md::initial_disks(b.n, b.L, 1.0, 1.0, 1.0, static_cast<std::uint64_t>(seed));
-    md::add_shear_mode(disks, b.L, 1.0, 1.0, A, 2);
+    md::add_velocity_wave(disks, b.L, 1.0, 1.0, md::VelocityWave::kShear, A, 2);
     md::Engine e(b.L, 1.0, 1.0, el, std::move(disks));
     std::vector<double> s_at, ln_a;
     double s = 0, t_prev = 0, root_t_prev = 1;

@@ -196,11 +196,13 @@ std::vector<Disk> initial_disks(std::size_t n, double box_side, double sigma, do
 // L / side > sigma) below phi = (pi / 4) (sqrt n / side)^2.
 std::size_t initial_lattice_side(std::size_t n);
 double initial_lattice_phi_limit(std::size_t n);
-// md.initial.kind = "shear_mode": adds the shear flow u_y = amplitude v_T sin(2 pi l x / L),
-// v_T = sqrt(2 T0 / m), to such a state (hydro's "shear_mode" start, physics.md s.6), and
-// removes the y momentum its sampling on n disks leaves. The thermal part keeps T0, so
-// E = T0 (1 + amplitude^2 / 2) up to that sampling.
-void add_shear_mode(std::vector<Disk>& disks, double box_side, double T0, double mass,
-                    double amplitude, int mode_index);
+// md.initial.kind = "shear_mode" / "longitudinal_mode": adds the flow
+// u_y (shear) or u_x (longitudinal) = amplitude v_T sin(2 pi l x / L), v_T = sqrt(2 T0 / m),
+// to such a state (hydro's starts of those names, physics.md s.6), and removes the momentum
+// its sampling on n disks leaves. The thermal part keeps T0, so E = T0 (1 + amplitude^2 / 2)
+// up to that sampling.
+enum class VelocityWave { kShear, kLongitudinal };
+void add_velocity_wave(std::vector<Disk>& disks, double box_side, double T0, double mass,
+                       VelocityWave wave, double amplitude, int mode_index);
 
 }  // namespace viscogas::md
