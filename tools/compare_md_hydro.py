@@ -40,14 +40,16 @@ def text(attr):
     return attr.decode() if isinstance(attr, bytes) else str(attr)
 
 
-def open_run(path, module):
+def open_run(path, module, tool="compare_md_hydro"):
+    """results.h5 of a run of `module`, or an exit naming `tool` (also for the scripts
+    that import this: compare_modes.py, md_viscosity.py)."""
     h5path = pathlib.Path(path) / "results.h5"
     if not h5path.exists():
-        sys.exit(f"compare_md_hydro: {h5path} not found (was output.hdf5 = false?)")
+        sys.exit(f"{tool}: {h5path} not found (was output.hdf5 = false?)")
     f = h5py.File(h5path, "r")
     got = text(f.attrs.get("module", "?"))
     if got != module:
-        sys.exit(f"compare_md_hydro: {h5path} holds a run of the {got} module, not {module}")
+        sys.exit(f"{tool}: {h5path} holds a run of the {got} module, not {module}")
     return f
 
 

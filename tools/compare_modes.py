@@ -39,7 +39,7 @@ QUANTITIES = ("rho", "u_par", "u_perp")
 
 
 def read(path, module, mode):
-    f = open_run(path, module)
+    f = open_run(path, module, "compare_modes")
     case = tomllib.loads(text(f.attrs["resolved_case"]))
     s = f["series"]
     modes = list(s["mode_index"][:]) if "mode_index" in s else []
@@ -74,7 +74,7 @@ def main():
 
     mode = args.mode
     if mode is None:
-        f = open_run(args.md[0], "md")
+        f = open_run(args.md[0], "md", "compare_modes")
         case = tomllib.loads(text(f.attrs["resolved_case"]))
         mode = int(case.get("md", {}).get("initial", {}).get("mode_index", 1))
         f.close()

@@ -29,22 +29,14 @@ import pathlib
 import sys
 import tomllib
 
-import h5py
 import numpy as np
 
-
-def text(attr):
-    return attr.decode() if isinstance(attr, bytes) else str(attr)
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from compare_md_hydro import open_run, text  # noqa: E402
 
 
 def measure(run_dir):
-    h5path = pathlib.Path(run_dir) / "results.h5"
-    if not h5path.exists():
-        sys.exit(f"md_viscosity: {h5path} not found (was output.hdf5 = false?)")
-    with h5py.File(h5path, "r") as f:
-        module = text(f.attrs.get("module", "?"))
-        if module != "md":
-            sys.exit(f"md_viscosity: {h5path} holds a run of the {module} module, not md")
+    with open_run(run_dir, "md", "md_viscosity") as f:
         case = tomllib.loads(text(f.attrs["resolved_case"]))
         initial = case.get("md", {}).get("initial", {})
         if initial.get("kind") != "shear_mode":
