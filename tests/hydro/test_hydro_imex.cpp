@@ -14,50 +14,55 @@ using namespace test_hydro;
 TEST_CASE("the implicit part's coloured sparse Jacobian equals the dense one, column by column",
           "[unit]") {
   // Grids 6 x 5 and 3 x 2: on the second the stencil wraps onto itself (periodic aliasing).
-  for (const auto& [nx, ny] : {std::pair{6, 5}, std::pair{3, 2}}) {
-    INFO("grid " << nx << " x " << ny);
-    Setup s(nx, ny, 60.0, kAllEffects);
-    auto y = s.initial(noise(10.0, 3));
-    const std::size_t n = y.size();
-    hydro::ImplicitJacobian jac(*s.rhs);
-    std::vector<double> f0(n), f1(n), values(jac.nonzeros());
-    s.rhs->evaluate(3.0, y.data(), f0.data(), hydro::Which::kImplicit);
-    jac.evaluate(*s.rhs, 3.0, y.data(), f0.data(), values.data());
-    // The dense Jacobian by one forward difference per column, same increments.
-    std::vector<double> dense(n * n, 0.0);
-    for (std::size_t col = 0; col < n; ++col) {
-      auto yp = y;
-      const double h = 1e-7 * std::max(std::abs(y[col]), 1e-2);
-      yp[col] += h;
-      s.rhs->evaluate(3.0, yp.data(), f1.data(), hydro::Which::kImplicit);
-      for (std::size_t row = 0; row < n; ++row)
-        dense[row * n + col] = (f1[row] - f0[row]) / (yp[col] - y[col]);
-    }
-    std::vector<double> sparse(n * n, 0.0);
-    std::vector<char> stored(n * n, 0);
-    for (std::size_t col = 0; col < n; ++col)
-      for (auto p = jac.start()[col]; p < jac.start()[col + 1]; ++p) {
-        sparse[jac.index()[p] * n + col] = values[p];
-        stored[jac.index()[p] * n + col] = 1;
+  // Both transport models: enskog's bulk viscosity couples the face velocities through
+  // div w, within the same stencil.
+  for (const auto model : {hydro::TransportModel::kPrl2004, hydro::TransportModel::kEnskog})
+    for (const auto& [nx, ny] : {std::pair{6, 5}, std::pair{3, 2}}) {
+      INFO("grid " << nx << " x " << ny << ", transport model " << static_cast<int>(model));
+      hydro::TransportParams tp;
+      tp.model = model;
+      Setup s(nx, ny, 60.0, kAllEffects, "viscoelastic", tp);
+      auto y = s.initial(noise(10.0, 3));
+      const std::size_t n = y.size();
+      hydro::ImplicitJacobian jac(*s.rhs);
+      std::vector<double> f0(n), f1(n), values(jac.nonzeros());
+      s.rhs->evaluate(3.0, y.data(), f0.data(), hydro::Which::kImplicit);
+      jac.evaluate(*s.rhs, 3.0, y.data(), f0.data(), values.data());
+      // The dense Jacobian by one forward difference per column, same increments.
+      std::vector<double> dense(n * n, 0.0);
+      for (std::size_t col = 0; col < n; ++col) {
+        auto yp = y;
+        const double h = 1e-7 * std::max(std::abs(y[col]), 1e-2);
+        yp[col] += h;
+        s.rhs->evaluate(3.0, yp.data(), f1.data(), hydro::Which::kImplicit);
+        for (std::size_t row = 0; row < n; ++row)
+          dense[row * n + col] = (f1[row] - f0[row]) / (yp[col] - y[col]);
       }
-    double scale = 0.0;
-    for (double v : dense) scale = std::max(scale, std::abs(v));
-    double worst_missing = 0.0, worst_stored = 0.0;
-    for (std::size_t i = 0; i < n * n; ++i) {
-      if (!stored[i])
-        worst_missing = std::max(worst_missing, std::abs(dense[i]));
-      else
-        worst_stored = std::max(worst_stored, std::abs(dense[i] - sparse[i]));
+      std::vector<double> sparse(n * n, 0.0);
+      std::vector<char> stored(n * n, 0);
+      for (std::size_t col = 0; col < n; ++col)
+        for (auto p = jac.start()[col]; p < jac.start()[col + 1]; ++p) {
+          sparse[jac.index()[p] * n + col] = values[p];
+          stored[jac.index()[p] * n + col] = 1;
+        }
+      double scale = 0.0;
+      for (double v : dense) scale = std::max(scale, std::abs(v));
+      double worst_missing = 0.0, worst_stored = 0.0;
+      for (std::size_t i = 0; i < n * n; ++i) {
+        if (!stored[i])
+          worst_missing = std::max(worst_missing, std::abs(dense[i]));
+        else
+          worst_stored = std::max(worst_stored, std::abs(dense[i] - sparse[i]));
+      }
+      for (std::size_t row = 0; row < n; ++row) CHECK(stored[row * n + row]);  // every diagonal
+      INFO("max |J|: " << scale << ", largest entry outside the pattern: " << worst_missing
+                       << ", largest difference inside: " << worst_stored << ", colours "
+                       << jac.colours());
+      CHECK(worst_missing == 0.0);  // the pattern holds every structural nonzero
+      // Two forward differences with different increments: O(1e-7) relative to max |J|.
+      CHECK(worst_stored < 1e-5 * scale);
+      CHECK(jac.colours() < static_cast<int>(n));
     }
-    for (std::size_t row = 0; row < n; ++row) CHECK(stored[row * n + row]);  // every diagonal
-    INFO("max |J|: " << scale << ", largest entry outside the pattern: " << worst_missing
-                     << ", largest difference inside: " << worst_stored << ", colours "
-                     << jac.colours());
-    CHECK(worst_missing == 0.0);  // the pattern holds every structural nonzero
-    // Two forward differences with different increments: O(1e-7) relative to max |J|.
-    CHECK(worst_stored < 1e-5 * scale);
-    CHECK(jac.colours() < static_cast<int>(n));
-  }
   // A larger grid: J v against a directional difference (a missed entry would be O(1)).
   Setup s(16, 12, 300.0, kAllEffects);
   auto y = s.initial(noise(10.0, 4));
