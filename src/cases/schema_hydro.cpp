@@ -23,7 +23,8 @@ void add_hydro_schema(Schema& s) {
   all_effects += "]";
   const Condition fixed_step{"hydro.integrator", {"ssp_rk3", "ssp_rk54", "tvd_ms4"}};
   const Condition adaptive{"hydro.integrator", {"arkode_erk", "arkode_imex"}};
-  const Condition modes{"hydro.initial.kind", {"shear_mode", "longitudinal_mode", "density_mode"}};
+  const Condition modes{"hydro.initial.kind",
+                        {"shear_mode", "longitudinal_mode", "density_mode", "temperature_mode"}};
   auto& k = s.keys;
   k.push_back({.path = "hydro.nx",
                .type = ValueType::kInteger,
@@ -166,12 +167,12 @@ void add_hydro_schema(Schema& s) {
                .default_toml = "100000000",
                .min = 1,
                .when = {hydro}});
-  k.push_back(
-      {.path = "hydro.initial.kind",
-       .type = ValueType::kString,
-       .description = "initial state (initial.hpp)",
-       .choices = {"uniform", "thermal_noise", "shear_mode", "longitudinal_mode", "density_mode"},
-       .when = {hydro}});
+  k.push_back({.path = "hydro.initial.kind",
+               .type = ValueType::kString,
+               .description = "initial state (initial.hpp)",
+               .choices = {"uniform", "thermal_noise", "shear_mode", "longitudinal_mode",
+                           "density_mode", "temperature_mode"},
+               .when = {hydro}});
   k.push_back({.path = "hydro.initial.theta",
                .type = ValueType::kFloat,
                .description = "initial T / T0 everywhere",
@@ -186,14 +187,17 @@ void add_hydro_schema(Schema& s) {
                .min = 0.0,
                .min_exclusive = true,
                .when = {hydro, {"hydro.initial.kind", {"thermal_noise"}}}});
-  k.push_back({.path = "hydro.initial.amplitude",
-               .type = ValueType::kFloat,
-               .description = "mode amplitude (w for velocity modes, rho for the density mode)",
-               .min = -1.0,
-               .max = 1.0,
-               .min_exclusive = true,
-               .max_exclusive = true,
-               .when = {hydro, modes}});
+  k.push_back(
+      {.path = "hydro.initial.amplitude",
+       .type = ValueType::kFloat,
+       .description =
+           "mode amplitude (w for velocity modes, rho for the density mode, Theta/theta - 1 for "
+           "the temperature mode)",
+       .min = -1.0,
+       .max = 1.0,
+       .min_exclusive = true,
+       .max_exclusive = true,
+       .when = {hydro, modes}});
   k.push_back({.path = "hydro.initial.mode_index",
                .type = ValueType::kInteger,
                .description = "wave index l: k = 2 pi l / L along x",

@@ -40,20 +40,22 @@ void add_md_schema(Schema& s) {
        .default_toml = "0.0",
        .min = 0.0,
        .when = {md}});
-  const Condition wave{"md.initial.kind", {"shear_mode", "longitudinal_mode"}};
+  const Condition wave{"md.initial.kind", {"shear_mode", "longitudinal_mode", "temperature_mode"}};
   k.push_back({.path = "md.initial.kind",
                .type = ValueType::kString,
-               .description = "initial state: a melted square lattice (physics.md s.7), with a "
-                              "flow wave for shear_mode and longitudinal_mode",
+               .description =
+                   "initial state: a melted square lattice (physics.md s.7), with a "
+                   "flow wave for shear_mode and longitudinal_mode, a temperature wave for "
+                   "temperature_mode",
                .default_toml = "\"lattice\"",
-               .choices = {"lattice", "shear_mode", "longitudinal_mode"},
+               .choices = {"lattice", "shear_mode", "longitudinal_mode", "temperature_mode"},
                .when = {md}});
   k.push_back(
       {.path = "md.initial.amplitude",
        .type = ValueType::kFloat,
        .description =
            "flow u_y (shear_mode) or u_x (longitudinal_mode) = amplitude v_T sin(2 pi l x / L), "
-           "v_T = sqrt(2 T0/m)",
+           "v_T = sqrt(2 T0/m); T = T0 (1 + amplitude cos(2 pi l x / L)) (temperature_mode)",
        .min = -1.0,
        .max = 1.0,
        .min_exclusive = true,

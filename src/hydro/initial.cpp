@@ -64,7 +64,7 @@ void set_initial_state(const Grid& g, const InitialCondition& ic, std::vector<do
     remove_mean(y, L.py(), n, 0.0);
     // p = nu w on faces: the drawn numbers are taken as the face momenta directly.
   } else if (ic.kind == "shear_mode" || ic.kind == "longitudinal_mode" ||
-             ic.kind == "density_mode") {
+             ic.kind == "density_mode" || ic.kind == "temperature_mode") {
     for (int j = 0; j < g.ny; ++j)
       for (int i = 0; i < g.nx; ++i) {
         const auto c = g.index(i, j);
@@ -72,6 +72,8 @@ void set_initial_state(const Grid& g, const InitialCondition& ic, std::vector<do
           y[L.py() + c] = ic.amplitude * std::sin(k * (i + 0.5) * g.hx);
         } else if (ic.kind == "longitudinal_mode") {  // w_x on x-faces at x = i hx
           y[L.px() + c] = ic.amplitude * std::sin(k * i * g.hx);
+        } else if (ic.kind == "temperature_mode") {
+          y[L.theta() + c] = ic.theta0 * (1.0 + ic.amplitude * std::cos(k * (i + 0.5) * g.hx));
         } else {
           y[L.nu() + c] = 1.0 + ic.amplitude * std::cos(k * (i + 0.5) * g.hx);
         }

@@ -666,4 +666,21 @@ void add_velocity_wave(std::vector<Disk>& disks, double box_side, double T0, dou
   for (auto& d : disks) (wave == VelocityWave::kShear ? d.uy : d.ux) -= p / disks.size();
 }
 
+void add_temperature_wave(std::vector<Disk>& disks, double box_side, double amplitude,
+                          int mode_index) {
+  const double k = 2.0 * std::numbers::pi * mode_index / box_side;
+  double px = 0, py = 0;
+  for (auto& d : disks) {
+    const double f = std::sqrt(1.0 + amplitude * std::cos(k * d.x));
+    d.ux *= f;
+    d.uy *= f;
+    px += d.ux;
+    py += d.uy;
+  }
+  for (auto& d : disks) {
+    d.ux -= px / disks.size();
+    d.uy -= py / disks.size();
+  }
+}
+
 }  // namespace viscogas::md

@@ -130,6 +130,8 @@ expect 0 "" -- "$bin" run hd-sound-wave --quiet --set gas.N=2000 --set hydro.end
 expect 0 "hd-sound-wave (enskog): rms(hydro - md)/rms(md): rho " -- /usr/bin/python3 "$tools/compare_modes.py" --md "$tmp/sw1" --hydro "$tmp/hw1" --png "$tmp/cm.png" --json "$tmp/cm.json"
 [ -s "$tmp/cm.png" ] && [ -s "$tmp/cm.json" ] || { echo "FAIL: compare_modes.py wrote no PNG or JSON"; fail=1; }
 expect 1 "is not of the same gas" -- /usr/bin/python3 "$tools/compare_modes.py" --md "$tmp/sw1" --hydro "$tmp/h8"
+expect 0 "hd-sound-wave: ok" -- "$bin" check hd-sound-wave --set hydro.initial.kind=temperature_mode
+expect 0 "md-sound-wave: ok" -- "$bin" check md-sound-wave --set md.initial.kind=temperature_mode
 expect 1 "lacks mode 7" -- /usr/bin/python3 "$tools/compare_modes.py" --md "$tmp/sw1" --hydro "$tmp/hw1" --mode 7
 expect 2 "options of bench md" -- "$bin" bench work-precision --quick --sizes 500
 expect 0 "    2000   viscoelastic" -- "$bin" bench md --quick --sizes 500,2000

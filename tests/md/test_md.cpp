@@ -220,3 +220,42 @@ TEST_CASE("md elastic gas: a shear wave decays at the dense Enskog viscosity, no
   CHECK_THAT(mean, WithinRel(enskog, 0.2));
   CHECK(mean > 1.6 / g2);
 }
+
+TEST_CASE("md initial waves: the flow and temperature profiles asked for, no net momentum",
+          "[md]") {
+  // add_velocity_wave and add_temperature_wave on the lattice start of 10 000 disks: the
+  // projections 2/N sum f(x) sin/cos(k x) give the amplitudes (to the thermal noise,
+  // ~sqrt(2/N) = 0.014 of v_T), and the total momentum is zero to round-off.
+  const Box b(10000);
+  const double k = 2.0 * std::numbers::pi * 3 / b.L, vt = std::sqrt(2.0);
+  auto base = [&] { return md::initial_disks(b.n, b.L, 1.0, 1.0, 1.0, 4); };
+  auto momentum = [](const std::vector<md::Disk>& d) {
+    double px = 0, py = 0;
+    for (const auto& x : d) {
+      px += x.ux;
+      py += x.uy;
+    }
+    return std::abs(px) + std::abs(py);
+  };
+  for (const auto wave : {md::VelocityWave::kShear, md::VelocityWave::kLongitudinal}) {
+    auto d = base();
+    md::add_velocity_wave(d, b.L, 1.0, 1.0, wave, 0.2, 3);
+    double proj = 0;
+    for (const auto& x : d)
+      proj += (wave == md::VelocityWave::kShear ? x.uy : x.ux) * std::sin(k * x.x);
+    CHECK(std::abs(2.0 * proj / b.n / vt - 0.2) < 0.03);
+    CHECK(momentum(d) < 1e-10 * b.n);
+  }
+  auto d = base();
+  md::add_temperature_wave(d, b.L, 0.3, 3);
+  double proj = 0, mean = 0;
+  for (const auto& x : d) {
+    const double T = 0.5 * (x.ux * x.ux + x.uy * x.uy);  // m = 1: (1/2) m v^2 per disk, 2D
+    proj += T * std::cos(k * x.x);
+    mean += T;
+  }
+  // The kinetic temperature of a disk has spread T (exponential in 2D): noise 2/sqrt(N).
+  CHECK(std::abs(2.0 * proj / mean - 0.3) < 0.06);
+  CHECK(std::abs(mean / b.n - 1.0) < 0.03);
+  CHECK(momentum(d) < 1e-10 * b.n);
+}

@@ -9,6 +9,8 @@
 //   shear_mode     w_y = A sin(k x), k = 2 pi l / L_x (the paper's Fig. 4 initial state)
 //   longitudinal_mode  w_x = A sin(k x)
 //   density_mode   nu = 1 + A cos(k x)
+//   temperature_mode  Theta = theta0 (1 + A cos(k x)) at uniform density (the md's start of
+//                  that name: docs/md-vs-hydro.md, "Single waves")
 // Random numbers: std::mt19937_64(seed) and Box-Muller written here, so a seed gives the
 // same state with every standard library.
 

@@ -204,5 +204,10 @@ double initial_lattice_phi_limit(std::size_t n);
 enum class VelocityWave { kShear, kLongitudinal };
 void add_velocity_wave(std::vector<Disk>& disks, double box_side, double T0, double mass,
                        VelocityWave wave, double amplitude, int mode_index);
+// md.initial.kind = "temperature_mode": T = T0 (1 + amplitude cos(2 pi l x / L)) at uniform
+// density (hydro's temperature_mode): each disk's velocity scaled by sqrt(1 + amplitude
+// cos(k x)); the momentum this leaves is removed, and E stays T0 up to the sampling.
+void add_temperature_wave(std::vector<Disk>& disks, double box_side, double amplitude,
+                          int mode_index);
 
 }  // namespace viscogas::md
