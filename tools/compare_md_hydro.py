@@ -42,7 +42,7 @@ def text(attr):
 
 def open_run(path, module, tool="compare_md_hydro"):
     """results.h5 of a run of `module`, or an exit naming `tool` (also for the scripts
-    that import this: compare_modes.py, md_viscosity.py)."""
+    that import this: compare_modes.py, md_transport.py)."""
     h5path = pathlib.Path(path) / "results.h5"
     if not h5path.exists():
         sys.exit(f"{tool}: {h5path} not found (was output.hdf5 = false?)")

@@ -2,9 +2,11 @@
 // output.modes are shared with hydro (schema_hydro.cpp).
 #include <fmt/format.h>
 
+#include <cmath>
 #include <viscogas/cases/case.hpp>
 #include <viscogas/cases/schema.hpp>
 #include <viscogas/md/engine.hpp>
+#include <viscogas/physics/gas.hpp>
 
 namespace viscogas::cases {
 
@@ -40,22 +42,24 @@ void add_md_schema(Schema& s) {
        .default_toml = "0.0",
        .min = 0.0,
        .when = {md}});
-  const Condition wave{"md.initial.kind", {"shear_mode", "longitudinal_mode", "temperature_mode"}};
-  k.push_back({.path = "md.initial.kind",
-               .type = ValueType::kString,
-               .description =
-                   "initial state: a melted square lattice (physics.md s.7), with a "
-                   "flow wave for shear_mode and longitudinal_mode, a temperature wave for "
-                   "temperature_mode",
-               .default_toml = "\"lattice\"",
-               .choices = {"lattice", "shear_mode", "longitudinal_mode", "temperature_mode"},
-               .when = {md}});
+  const Condition wave{"md.initial.kind",
+                       {"shear_mode", "longitudinal_mode", "temperature_mode", "heat_mode"}};
+  k.push_back(
+      {.path = "md.initial.kind",
+       .type = ValueType::kString,
+       .description = "initial state: a melted square lattice (physics.md s.7), with a "
+                      "flow wave for shear_mode and longitudinal_mode, a temperature wave for "
+                      "temperature_mode",
+       .default_toml = "\"lattice\"",
+       .choices = {"lattice", "shear_mode", "longitudinal_mode", "temperature_mode", "heat_mode"},
+       .when = {md}});
   k.push_back(
       {.path = "md.initial.amplitude",
        .type = ValueType::kFloat,
        .description =
            "flow u_y (shear_mode) or u_x (longitudinal_mode) = amplitude v_T sin(2 pi l x / L), "
-           "v_T = sqrt(2 T0/m); T = T0 (1 + amplitude cos(2 pi l x / L)) (temperature_mode)",
+           "v_T = sqrt(2 T0/m); T = T0 (1 + amplitude cos(2 pi l x / L)) (temperature_mode; "
+           "heat_mode: at uniform pressure, engine.hpp)",
        .min = -1.0,
        .max = 1.0,
        .min_exclusive = true,
@@ -91,11 +95,31 @@ void add_md_schema(Schema& s) {
          // The initial state is a square lattice filling the box (physics.md s.7).
          const auto disks = static_cast<std::size_t>(n);
          const double phi_max = md::initial_lattice_phi_limit(disks);
-         if (c.get_float("gas.phi") >= phi_max)
+         if (c.get_float("gas.phi") >= phi_max) {
            d.push_back(c.problem(
                "gas.phi", fmt::format("the md module starts from a square lattice of {0} x {0} "
                                       "sites, which holds {1} disks only below phi = {2:.4f}",
                                       md::initial_lattice_side(disks), n, phi_max)));
+           return;
+         }
+         // heat_mode compresses the lattice's columns by the density wave (engine.hpp).
+         if (c.get_string("md.initial.kind") == "heat_mode") {
+           physics::Gas gas;
+           gas.phi = c.get_float("gas.phi");
+           gas.sigma = c.get_float("gas.sigma");
+           const double spacing =
+               gas.box_side(static_cast<double>(n)) / md::initial_lattice_side(disks);
+           const double a_n =
+               std::abs(c.get_float("md.initial.amplitude")) * gas.isobaric_density_response();
+           if (spacing * (1.0 - a_n) <= gas.sigma)
+             d.push_back(c.problem(
+                 "md.initial.amplitude",
+                 fmt::format("the heat mode's density wave ({:.3g}) would push the lattice "
+                             "start's columns ({:.3g} sigma apart) closer than sigma; at most "
+                             "{:.3g} here",
+                             a_n, spacing / gas.sigma,
+                             (1.0 - gas.sigma / spacing) / gas.isobaric_density_response())));
+         }
        }});
 }
 

@@ -683,4 +683,16 @@ void add_temperature_wave(std::vector<Disk>& disks, double box_side, double ampl
   }
 }
 
+void add_heat_wave(std::vector<Disk>& disks, double box_side, double sigma, double amplitude,
+                   double density_amplitude, int mode_index) {
+  const double k = 2.0 * std::numbers::pi * mode_index / box_side;
+  const double spacing = box_side / static_cast<double>(initial_lattice_side(disks.size()));
+  if (spacing * (1.0 - std::abs(density_amplitude)) <= sigma)
+    throw std::invalid_argument(
+        "md: the heat mode's density wave would push the lattice start's columns closer than "
+        "sigma; lower md.initial.amplitude");
+  for (auto& d : disks) d.x += density_amplitude / k * std::sin(k * d.x);
+  add_temperature_wave(disks, box_side, amplitude, mode_index);
+}
+
 }  // namespace viscogas::md

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <viscogas/physics/gas.hpp>
 
 namespace viscogas::physics {
@@ -38,6 +39,26 @@ double Gas::thermal_speed(double T) const {
 
 double Gas::compressibility(double eps) const {
   return 1.0 + (1.0 + eps) * phi * g2();
+}
+
+namespace {
+// Z = 1 + 2 phi g2(phi) and phi dZ/dphi, with g2' of Henderson's form written out.
+std::pair<double, double> elastic_z(double phi) {
+  const double g2 = contact_value_g2(phi);
+  const double dg2 = (2.0 * (1.0 - 7.0 * phi / 16.0) - 7.0 / 16.0 * (1.0 - phi)) /
+                     ((1.0 - phi) * (1.0 - phi) * (1.0 - phi));
+  return {1.0 + 2.0 * phi * g2, phi * (2.0 * g2 + 2.0 * phi * dg2)};
+}
+}  // namespace
+
+double Gas::isobaric_density_response() const {
+  const auto [z, phi_dz] = elastic_z(phi);
+  return 1.0 / (1.0 + phi_dz / z);
+}
+
+double Gas::heat_capacity_p() const {
+  const auto [z, phi_dz] = elastic_z(phi);
+  return 1.0 + z * z / (z + phi_dz);
 }
 
 double Gas::pressure(double T, double eps) const {

@@ -117,11 +117,11 @@ expect 1 "not of the same gas (gas.N = 1000 against 100000)" -- /usr/bin/python3
 expect 1 "holds a run of the hydro module, not md" -- /usr/bin/python3 "$tools/compare_md_hydro.py" "$tmp/h8" "$tmp/h8"
 # The md's shear viscosity from a shear wave (md-shear-wave, 2000 disks: a second).
 expect 0 "" -- "$bin" run md-shear-wave --quiet --set gas.N=2000 --set md.initial.mode_index=1 --set md.end.value=120 --out "$tmp/sw"
-expect 0 "mean of 1: eta/eta0 = " -- /usr/bin/python3 "$tools/md_viscosity.py" "$tmp/sw" --json "$tmp/sw.json"
+expect 0 "mean of 1: eta/eta0 = " -- /usr/bin/python3 "$tools/md_transport.py" "$tmp/sw" --json "$tmp/sw.json"
 also "dense Enskog 1.3036"
-[ -s "$tmp/sw.json" ] || { echo "FAIL: md_viscosity.py wrote no JSON"; fail=1; }
-expect 1 "did not start from a shear wave" -- /usr/bin/python3 "$tools/md_viscosity.py" "$tmp/m"
-expect 1 "holds a run of the hydro module, not md" -- /usr/bin/python3 "$tools/md_viscosity.py" "$tmp/h8"
+[ -s "$tmp/sw.json" ] || { echo "FAIL: md_transport.py wrote no JSON"; fail=1; }
+expect 1 "did not start from a shear or heat wave" -- /usr/bin/python3 "$tools/md_transport.py" "$tmp/m"
+expect 1 "holds a run of the hydro module, not md" -- /usr/bin/python3 "$tools/md_transport.py" "$tmp/h8"
 expect 2 "md.initial.amplitude: " -- "$bin" check md-shear-wave --set md.initial.amplitude=1.5
 expect 2 "--set md.initial.amplitude=0.1: md.initial.amplitude: this key applies only when" -- "$bin" check md-quick --set md.initial.amplitude=0.1
 # A wave in the md against hydro of the same gas (md-sound-wave, hd-sound-wave; 2000 disks).
@@ -131,6 +131,12 @@ expect 0 "hd-sound-wave (enskog): rms(hydro - md)/rms(md): rho " -- /usr/bin/pyt
 [ -s "$tmp/cm.png" ] && [ -s "$tmp/cm.json" ] || { echo "FAIL: compare_modes.py wrote no PNG or JSON"; fail=1; }
 expect 1 "is not of the same gas" -- /usr/bin/python3 "$tools/compare_modes.py" --md "$tmp/sw1" --hydro "$tmp/h8"
 expect 0 "hd-sound-wave: ok" -- "$bin" check hd-sound-wave --set hydro.initial.kind=temperature_mode
+# The heat mode (a temperature wave at uniform pressure) gives kappa; too large a wave is refused.
+expect 0 "" -- "$bin" run md-sound-wave --quiet --set gas.N=2000 --set md.initial.kind=heat_mode --set md.end.value=60 --out "$tmp/hm"
+expect 0 "mean of 1: kappa/kappa0 = " -- /usr/bin/python3 "$tools/md_transport.py" "$tmp/hm"
+also "dense Enskog 1.5023"
+expect 1 "the runs differ in kind" -- /usr/bin/python3 "$tools/md_transport.py" "$tmp/hm" "$tmp/sw"
+expect 2 "md.initial.amplitude: the heat mode's density wave (0.596) would push the lattice start's columns (1.98 sigma apart) closer than sigma; at most 0.748 here" -- "$bin" check md-sound-wave --set md.initial.kind=heat_mode --set md.initial.amplitude=0.9
 expect 0 "md-sound-wave: ok" -- "$bin" check md-sound-wave --set md.initial.kind=temperature_mode
 expect 1 "lacks mode 7" -- /usr/bin/python3 "$tools/compare_modes.py" --md "$tmp/sw1" --hydro "$tmp/hw1" --mode 7
 expect 2 "options of bench md" -- "$bin" bench work-precision --quick --sizes 500

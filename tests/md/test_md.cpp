@@ -259,3 +259,54 @@ TEST_CASE("md initial waves: the flow and temperature profiles asked for, no net
   CHECK(std::abs(mean / b.n - 1.0) < 0.03);
   CHECK(momentum(d) < 1e-10 * b.n);
 }
+
+TEST_CASE("md elastic gas: the heat mode decays at the dense Enskog heat conductivity", "[md]") {
+  // A temperature wave at uniform pressure (add_heat_wave: T = T0 (1 + A cos k x),
+  // n = n0 (1 - a_n cos k x), a_n = A x 0.66227) is the elastic gas's heat mode. Its density
+  // amplitude decays as d ln a / dt = -kappa k^2 / (n c_p), c_p = 2.03998 per disk
+  // (physics::Gas::heat_capacity_p; T stays T0 in the elastic gas). Theories at phi = 0.2,
+  // in units of kappa0 = (2/sigma) sqrt(T/(pi m)):
+  //   dense Enskog (Gass, J. Chem. Phys. 54, 1898 (1971)): 1/g2 + 3 phi + (9/4 + 4/pi) phi^2 g2
+  //     = 1.5023 (hydro's "enskog");  the paper's kappa0/g2 = 0.7014 ("prl2004").
+  // N = 1e4, k = 2 pi 2 / L, A = 0.3: the signed projection 2/N sum cos(k x) (a < 0: dense
+  // where cold) fitted from C = 5 until it has fallen by e, weighted by a^2. Over 16 seeds
+  // (tools/md_transport.py, 2026-12-17): 1.670, scatter 0.14, i.e. 1.11 +- 0.023 x Enskog.
+  // The mean of four (statistical error ~4.6%) is asserted within 25% of Enskog, and above
+  // 1.6 kappa0/g2: the two theories differ by 2.14x.
+  const Box b(10000);
+  const physics::ElasticModel el;
+  const double n = b.n / (b.L * b.L), k = 2.0 * std::numbers::pi * 2 / b.L, A = 0.3;
+  const double g2 = b.gas.g2(), phi = 0.2, kappa0 = 2.0 / std::sqrt(std::numbers::pi);
+  const double enskog = 1.0 / g2 + 3 * phi + (2.25 + 4 / std::numbers::pi) * phi * phi * g2;
+  const double cp = b.gas.heat_capacity_p();
+  double sum = 0;
+  const int seeds = 4;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    auto disks = md::initial_disks(b.n, b.L, 1.0, 1.0, 1.0, static_cast<std::uint64_t>(seed));
+    md::add_heat_wave(disks, b.L, 1.0, A, A * b.gas.isobaric_density_response(), 2);
+    md::Engine e(b.L, 1.0, 1.0, el, std::move(disks));
+    e.run(5 * b.n / 2);
+    double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, first = 0;
+    for (;;) {
+      e.synchronise();
+      double proj = 0;
+      for (const auto& d : e.disks()) proj += std::cos(k * d.x);
+      const double a = -2.0 * proj / b.n, t = e.physical_time();
+      if (first == 0) first = a;
+      if (a < first / std::numbers::e) break;
+      const double w = a * a, y = std::log(a);
+      sw += w;
+      sx += w * t;
+      sy += w * y;
+      sxx += w * t * t;
+      sxy += w * t * y;
+      e.run(b.n / 2);  // one collision per particle
+    }
+    const double slope = (sw * sxy - sx * sy) / (sw * sxx - sx * sx);
+    sum += -slope * n * cp / (k * k) / kappa0;
+  }
+  const double mean = sum / seeds;
+  INFO("mean kappa / kappa0 = " << mean << ", Enskog " << enskog << ", kappa0/g2 " << 1 / g2);
+  CHECK_THAT(mean, WithinRel(enskog, 0.25));
+  CHECK(mean > 1.6 / g2);
+}

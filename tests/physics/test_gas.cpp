@@ -41,3 +41,15 @@ TEST_CASE("dense Enskog transport of disks: Gass's coefficients, and the dilute 
   CHECK_THAT(d.kappa, WithinRel(1.0, 1e-8));
   CHECK(d.bulk < 1e-17);
 }
+
+TEST_CASE("heat mode of the elastic gas: isobaric density response and c_p", "[unit]") {
+  // Ideal gas (phi -> 0): n T uniform, so -(d ln n/d ln T)_P = 1, and c_p = 2 in 2D.
+  const Gas dilute{.phi = 1e-9};
+  CHECK_THAT(dilute.isobaric_density_response(), WithinRel(1.0, 1e-8));
+  CHECK_THAT(dilute.heat_capacity_p(), WithinRel(2.0, 1e-8));
+  // phi = 0.2: Z = 1.570313, phi Z' = 0.800781 from a centred difference of Z(phi) by hand;
+  // 1/(1 + phi Z'/Z) = 0.662273, c_p = 1 + Z^2/(Z + phi Z') = 2.039976.
+  const Gas g{.phi = 0.2};
+  CHECK_THAT(g.isobaric_density_response(), WithinRel(0.662273, 1e-5));
+  CHECK_THAT(g.heat_capacity_p(), WithinRel(2.039976, 1e-5));
+}

@@ -209,5 +209,12 @@ void add_velocity_wave(std::vector<Disk>& disks, double box_side, double T0, dou
 // cos(k x)); the momentum this leaves is removed, and E stays T0 up to the sampling.
 void add_temperature_wave(std::vector<Disk>& disks, double box_side, double amplitude,
                           int mode_index);
+// md.initial.kind = "heat_mode": the same temperature wave at uniform pressure, the elastic
+// gas's heat mode (it decays at D_T k^2, D_T = kappa / (n c_p), without sound): the lattice
+// columns moved to x = X + (a_n / k) sin(k X), so n = n0 (1 - a_n cos(k x)) to first order,
+// a_n = amplitude x Gas::isobaric_density_response(), then add_temperature_wave. Throws if
+// the compressed columns would be closer than sigma.
+void add_heat_wave(std::vector<Disk>& disks, double box_side, double sigma, double amplitude,
+                   double density_amplitude, int mode_index);
 
 }  // namespace viscogas::md

@@ -28,6 +28,12 @@ struct Gas {
   double thermal_speed(double T) const;  // v_T
   // P / (n T) for restitution eps (eps = 1: elastic Enskog hard-disk EOS).
   double compressibility(double eps) const;
+  // Elastic gas, Z = P/(nT) = 1 + 2 phi g2: the relative density change of a heat mode
+  // (uniform pressure) per relative temperature change, -(d ln n / d ln T)_P = 1/(1 + phi Z'/Z),
+  // and the heat capacity per disk at constant pressure, c_p = 1 + Z^2 / (Z + phi Z') (2D,
+  // c_v = 1, k_B = 1; c_p - c_v = (T/n^2) (dP/dT)_n^2 / (dP/dn)_T).
+  double isobaric_density_response() const;
+  double heat_capacity_p() const;
   double pressure(double T, double eps) const;
   // Side of the periodic square box holding N disks at packing fraction phi.
   double box_side(double N) const;
