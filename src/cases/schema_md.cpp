@@ -49,7 +49,7 @@ void add_md_schema(Schema& s) {
        .type = ValueType::kString,
        .description = "initial state: a melted square lattice (physics.md s.7), with a "
                       "flow wave for shear_mode and longitudinal_mode, a temperature wave for "
-                      "temperature_mode",
+                      "temperature_mode (at uniform pressure: heat_mode, the heat mode)",
        .default_toml = "\"lattice\"",
        .choices = {"lattice", "shear_mode", "longitudinal_mode", "temperature_mode", "heat_mode"},
        .when = {md}});
@@ -67,7 +67,7 @@ void add_md_schema(Schema& s) {
        .when = {md, wave}});
   k.push_back({.path = "md.initial.mode_index",
                .type = ValueType::kInteger,
-               .description = "wave index l of the flow: k = 2 pi l / L along x",
+               .description = "wave index l of the wave: k = 2 pi l / L along x",
                .default_toml = "1",
                .min = 1,
                .when = {md, wave}});
