@@ -18,6 +18,24 @@ struct Box {
     return md::Engine(L, 1.0, 1.0, m, md::initial_disks(n, L, 1.0, 1.0, 1.0, seed));
   }
 };
+
+// The decay rate of a wave: the least-squares slope of ln a against x, each point weighted
+// by a^2 (the thermal noise in a is the same at all times, so the error of ln a grows as 1/a).
+class DecayFit {
+ public:
+  void add(double x, double a) {
+    const double w = a * a, y = std::log(a);
+    sw_ += w;
+    sx_ += w * x;
+    sy_ += w * y;
+    sxx_ += w * x * x;
+    sxy_ += w * x * y;
+  }
+  double slope() const { return (sw_ * sxy_ - sx_ * sy_) / (sw_ * sxx_ - sx_ * sx_); }
+
+ private:
+  double sw_ = 0, sx_ = 0, sy_ = 0, sxx_ = 0, sxy_ = 0;
+};
 }  // namespace
 
 TEST_CASE("md elastic gas: collision frequency and virial pressure against Enskog theory", "[md]") {
@@ -183,7 +201,7 @@ TEST_CASE("md elastic gas: a shear wave decays at the dense Enskog viscosity, no
     auto disks = md::initial_disks(b.n, b.L, 1.0, 1.0, 1.0, static_cast<std::uint64_t>(seed));
     md::add_velocity_wave(disks, b.L, 1.0, 1.0, md::VelocityWave::kShear, A, 2);
     md::Engine e(b.L, 1.0, 1.0, el, std::move(disks));
-    std::vector<double> s_at, ln_a;
+    DecayFit fit;
     double s = 0, t_prev = 0, root_t_prev = 1;
     e.run(5 * b.n / 2);
     while (s < s_end) {
@@ -195,23 +213,10 @@ TEST_CASE("md elastic gas: a shear wave decays at the dense Enskog viscosity, no
       s += 0.5 * (std::sqrt(T) + root_t_prev) * (t - t_prev);  // trapezoid rule
       t_prev = t;
       root_t_prev = std::sqrt(T);
-      s_at.push_back(s);
-      ln_a.push_back(std::log(a));
+      fit.add(s, a);
       e.run(b.n);  // two collisions per particle
     }
-    // Least-squares slope of ln a against s, each point weighted by a^2: the thermal noise
-    // in a is the same at all times, so the error of ln a grows as 1/a.
-    double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (std::size_t i = 0; i < s_at.size(); ++i) {
-      const double w = std::exp(2.0 * ln_a[i]);
-      sw += w;
-      sx += w * s_at[i];
-      sy += w * ln_a[i];
-      sxx += w * s_at[i] * s_at[i];
-      sxy += w * s_at[i] * ln_a[i];
-    }
-    const double slope = (sw * sxy - sx * sy) / (sw * sxx - sx * sx);
-    const double eta = -slope * n / (k * k);
+    const double eta = -fit.slope() * n / (k * k);
     INFO("seed " << seed << ": eta / eta0 = " << eta / eta0);
     sum += eta / eta0;
   }
@@ -286,7 +291,8 @@ TEST_CASE("md elastic gas: the heat mode decays at the dense Enskog heat conduct
     md::add_heat_wave(disks, b.L, 1.0, A, A * b.gas.isobaric_density_response(), 2);
     md::Engine e(b.L, 1.0, 1.0, el, std::move(disks));
     e.run(5 * b.n / 2);
-    double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, first = 0;
+    DecayFit fit;
+    double first = 0;
     for (;;) {
       e.synchronise();
       double proj = 0;
@@ -294,16 +300,10 @@ TEST_CASE("md elastic gas: the heat mode decays at the dense Enskog heat conduct
       const double a = -2.0 * proj / b.n, t = e.physical_time();
       if (first == 0) first = a;
       if (a < first / std::numbers::e) break;
-      const double w = a * a, y = std::log(a);
-      sw += w;
-      sx += w * t;
-      sy += w * y;
-      sxx += w * t * t;
-      sxy += w * t * y;
+      fit.add(t, a);
       e.run(b.n / 2);  // one collision per particle
     }
-    const double slope = (sw * sxy - sx * sy) / (sw * sxx - sx * sx);
-    sum += -slope * n * cp / (k * k) / kappa0;
+    sum += -fit.slope() * n * cp / (k * k) / kappa0;
   }
   const double mean = sum / seeds;
   INFO("mean kappa / kappa0 = " << mean << ", Enskog " << enskog << ", kappa0/g2 " << 1 / g2);
