@@ -107,18 +107,17 @@ void add_md_schema(Schema& s) {
            physics::Gas gas;
            gas.phi = c.get_float("gas.phi");
            gas.sigma = c.get_float("gas.sigma");
-           const double spacing =
-               gas.box_side(static_cast<double>(n)) / md::initial_lattice_side(disks);
+           const double limit =
+               md::heat_wave_density_limit(disks, gas.box_side(static_cast<double>(n)), gas.sigma);
            const double a_n =
                std::abs(c.get_float("md.initial.amplitude")) * gas.isobaric_density_response();
-           if (spacing * (1.0 - a_n) <= gas.sigma)
+           if (a_n >= limit)
              d.push_back(c.problem(
                  "md.initial.amplitude",
                  fmt::format("the heat mode's density wave ({:.3g}) would push the lattice "
                              "start's columns ({:.3g} sigma apart) closer than sigma; at most "
                              "{:.3g} here",
-                             a_n, spacing / gas.sigma,
-                             (1.0 - gas.sigma / spacing) / gas.isobaric_density_response())));
+                             a_n, 1.0 / (1.0 - limit), limit / gas.isobaric_density_response())));
          }
        }});
 }

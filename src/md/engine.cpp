@@ -683,11 +683,14 @@ void add_temperature_wave(std::vector<Disk>& disks, double box_side, double ampl
   }
 }
 
+double heat_wave_density_limit(std::size_t n, double box_side, double sigma) {
+  return 1.0 - sigma * static_cast<double>(initial_lattice_side(n)) / box_side;
+}
+
 void add_heat_wave(std::vector<Disk>& disks, double box_side, double sigma, double amplitude,
                    double density_amplitude, int mode_index) {
   const double k = 2.0 * std::numbers::pi * mode_index / box_side;
-  const double spacing = box_side / static_cast<double>(initial_lattice_side(disks.size()));
-  if (spacing * (1.0 - std::abs(density_amplitude)) <= sigma)
+  if (std::abs(density_amplitude) >= heat_wave_density_limit(disks.size(), box_side, sigma))
     throw std::invalid_argument(
         "md: the heat mode's density wave would push the lattice start's columns closer than "
         "sigma; lower md.initial.amplitude");

@@ -213,7 +213,8 @@ void add_temperature_wave(std::vector<Disk>& disks, double box_side, double ampl
 // gas's heat mode (it decays at D_T k^2, D_T = kappa / (n c_p), without sound): the lattice
 // columns moved to x = X + (a_n / k) sin(k X), so n = n0 (1 - a_n cos(k x)) to first order,
 // a_n = amplitude x Gas::isobaric_density_response(), then add_temperature_wave. Throws if
-// the compressed columns would be closer than sigma.
+// |a_n| >= heat_wave_density_limit (the compressed columns would be closer than sigma).
+double heat_wave_density_limit(std::size_t n, double box_side, double sigma);  // 1 - sigma/spacing
 void add_heat_wave(std::vector<Disk>& disks, double box_side, double sigma, double amplitude,
                    double density_amplitude, int mode_index);
 
