@@ -100,7 +100,9 @@ def main():
                                "collisions": float(np.interp(t, ht, hC))}})
         t *= 10.0
     # hydro's transport model decides how long the vortex phase lasts (docs/md-vs-hydro.md).
-    transport = tomllib.loads(text(hd.attrs["resolved_case"]))["hydro"]["transport"]["model"]
+    tr = tomllib.loads(text(hd.attrs["resolved_case"]))["hydro"]["transport"]
+    transport = tr["model"] + "".join(  # with hydro.transport.eta_scale, kappa_scale if not 1
+        f", {c} x {tr[c + '_scale']:g}" for c in ("eta", "kappa") if tr.get(c + "_scale", 1.0) != 1.0)
     print(f"{args.md_dir} (md) against {args.hydro_dir} (hydro, transport model {transport}), "
           "at equal physical time t "
           "(units sigma sqrt(m/T0)):")
@@ -141,7 +143,9 @@ def main():
             print(f"  md C = {v['md_collisions']:.0f}, t = {v['time']:.3g}: md {v['md']:.3g}, {h}")
 
     out_json.write_text(json.dumps({"md_dir": str(args.md_dir), "hydro_dir": str(args.hydro_dir),
-                                    "hydro_transport_model": transport,
+                                    "hydro_transport_model": tr["model"],
+                                    "hydro_transport_scales": {c: tr.get(c + "_scale", 1.0)
+                                                               for c in ("eta", "kappa")},
                                     "at_time": rows, "peak_E_over_E_HCS": peaks, "ends": ends,
                                     "density_variance": variance}, indent=2) + "\n")
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))

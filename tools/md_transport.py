@@ -17,7 +17,8 @@ eta and kappa grow as sqrt(T), so ln a is fitted against s = int sqrt(T/T0) dt, 
 is -eta(T0) k^2/(m n) or -kappa(T0) k^2/(n c_p). The fit weights each row by a^2 (the
 thermal noise of a is the same in every row) and takes the rows from C = 5 (the lattice has
 melted) until a has fallen by e, or to four times its noise sqrt(2 T / (m N)). output.modes
-must hold the wave's index.
+must hold the wave's index. A heat-mode run also holds the sound its start leaves at the same
+k: that fit is of the heat mode and a damped sound wave together (heat_mode_fit).
 
 It prints eta / eta0 (or kappa / kappa0) for each run, eta0 = (1/(2 sigma)) sqrt(m T0 / pi),
 kappa0 = (2/sigma) sqrt(T0/(pi m)), their mean and its standard error, and two theories at
@@ -25,7 +26,19 @@ the gas's phi (Henderson's g2):
   - dense Enskog (D. M. Gass, J. Chem. Phys. 54, 1898 (1971)), hydro's transport model
     "enskog": eta/eta0 = 1/g2 + 2 phi + (1 + 8/pi) phi^2 g2,
     kappa/kappa0 = 1/g2 + 3 phi + (9/4 + 4/pi) phi^2 g2;
-  - the paper's 1/g2 for both, hydro's "prl2004".
+  - the paper's 1/g2 for both, hydro's "prl2004";
+  - dense Enskog with Boltzmann's converged Sonine factors (tools/sonine_disks.py: eta0 and
+    kappa0 are the first Sonine approximation, the converged values 1.02197 and 1.02972 times
+    them) on Enskog's kinetic group, (1/g2)(1 + phi g2)^2 or (1/g2)(1 + 3 phi g2 / 2)^2; the
+    collisional (8/pi) phi^2 g2 and (4/pi) phi^2 g2 do not depend on the Sonine order;
+and the slope of the 2D long-time tail: in two dimensions the Green-Kubo integrals grow as
+ln(1/k) (Alder & Wainwright, Phys. Rev. A 1, 18 (1970); mode coupling: Ernst, Hauge & van
+Leeuwen, Phys. Rev. A 4, 2055 (1971)), so a wave of wavenumber k measures
+    d eta / d ln(1/k)   = (T / (16 pi)) [1/nu + 1/(2 Gamma)]   (two shear modes, two sounds),
+    d kappa / d ln(1/k) = T c_p / (4 pi m (D_T + nu))           (a shear mode and the heat mode),
+nu = eta/(m n), D_T = kappa/(n c_p), Gamma = [(eta + eta_b)/(m n) + (c_p - 1) D_T] / 2 the
+sound damping (c_v = 1 per disk), from the Sonine-corrected Enskog values (eta_b: hydro's
+enskog bulk viscosity). docs/md.md, "Why the md is above Enskog", derives both and compares.
 """
 import argparse
 import json
@@ -35,23 +48,60 @@ import sys
 import tomllib
 
 import numpy as np
+from scipy.optimize import curve_fit
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from compare_md_hydro import open_run, text  # noqa: E402
 
 KINDS = {"shear_mode": "eta", "heat_mode": "kappa"}
+# Boltzmann's eta and kappa of elastic hard disks over the first Sonine approximation, converged
+# (tools/sonine_disks.py --orders 8: 1.021970, 1.029722; order 7 differs by 1e-6; the test
+# "cli: tools/sonine_disks.py ..." checks the script).
+SONINE = {"eta": 1.02197, "kappa": 1.02972}
 
 
 def henderson_g2(phi):
     return (1.0 - 7.0 * phi / 16.0) / (1.0 - phi) ** 2  # Henderson, Mol. Phys. 30, 971 (1975)
 
 
-def heat_capacity_p(phi):
-    """c_p per disk of the elastic gas (physics::Gas::heat_capacity_p)."""
+def compressibility(phi):
+    """Z = P/(nT) and phi dZ/dphi of the elastic gas (Henderson's g2)."""
     g2 = henderson_g2(phi)
     dg2 = (2.0 * (1.0 - 7.0 * phi / 16.0) - 7.0 / 16.0 * (1.0 - phi)) / (1.0 - phi) ** 3
-    z, phi_dz = 1.0 + 2.0 * phi * g2, phi * (2.0 * g2 + 2.0 * phi * dg2)
+    return 1.0 + 2.0 * phi * g2, phi * (2.0 * g2 + 2.0 * phi * dg2)
+
+
+def heat_capacity_p(phi):
+    """c_p per disk of the elastic gas (physics::Gas::heat_capacity_p)."""
+    z, phi_dz = compressibility(phi)
     return 1.0 + z * z / (z + phi_dz)
+
+
+def sound_speed(phi):
+    """Adiabatic sound speed over sqrt(T/m): c^2 = (T/m)(Z + phi Z' + Z^2/c_v), c_v = 1."""
+    z, phi_dz = compressibility(phi)
+    return math.sqrt(z + phi_dz + z * z)
+
+
+def theory(phi):
+    """eta/eta0 and kappa/kappa0 of the theories above, and the tail slopes, at phi (m = T = 1)."""
+    g2 = henderson_g2(phi)
+    out = {"eta": 1.0 / g2 + 2.0 * phi + (1.0 + 8.0 / math.pi) * phi * phi * g2,
+           "kappa": 1.0 / g2 + 3.0 * phi + (2.25 + 4.0 / math.pi) * phi * phi * g2,
+           "eta_sonine": SONINE["eta"] * (1.0 + phi * g2) ** 2 / g2 + 8.0 / math.pi * phi * phi * g2,
+           "kappa_sonine": SONINE["kappa"] * (1.0 + 1.5 * phi * g2) ** 2 / g2
+           + 4.0 / math.pi * phi * phi * g2}
+    # In units m = sigma = T = 1: eta0 = 1/(2 sqrt(pi)), kappa0 = 2/sqrt(pi), n = 4 phi / pi.
+    eta0, kappa0 = 0.5 / math.sqrt(math.pi), 2.0 / math.sqrt(math.pi)
+    n, cp = 4.0 * phi / math.pi, heat_capacity_p(phi)
+    eta, kappa = out["eta_sonine"] * eta0, out["kappa_sonine"] * kappa0
+    eta_b = 16.0 / math.pi * phi * phi * g2 * eta0
+    nu, d_t = eta / n, kappa / (n * cp)
+    gamma = 0.5 * ((eta + eta_b) / n + (cp - 1.0) * d_t)
+    out["sound_damping"] = gamma  # Gamma: a sound wave decays as exp(-Gamma k^2 t)
+    out["eta_tail_slope"] = (1.0 / nu + 0.5 / gamma) / (16.0 * math.pi) / eta0
+    out["kappa_tail_slope"] = cp / (4.0 * math.pi * (d_t + nu)) / kappa0
+    return out
 
 
 def measure(run_dir):
@@ -95,6 +145,12 @@ def measure(run_dir):
                  "e or into its noise (a larger md.initial.amplitude, or rows more often: "
                  "md.series_interval)")
     slope = np.polyfit(s_int[keep], np.log(a[keep]), 1, w=a[keep])[0]  # weights a: a^2 in chi^2
+    sound = None
+    if kind == "heat_mode":
+        # The sound's frequency c k and damping Gamma k^2 (theory() is in units sigma = m = T = 1).
+        v = math.sqrt(T0 / m)
+        slope, sound = heat_mode_fit(s_int[keep], a[keep], slope, k * v * sound_speed(phi),
+                                     theory(phi)["sound_damping"] * sigma * v * k * k)
     if kind == "shear_mode":
         value = -slope * m * n / (k * k) / (0.5 / sigma * math.sqrt(m * T0 / math.pi))
     else:
@@ -102,7 +158,38 @@ def measure(run_dir):
     return {"run": str(run_dir), "seed": case.get("seed"), "kind": kind, "mode_index": l,
             "k": k, "phi": phi, "ratio": value,
             "fit_C": [float(C[keep][0]), float(C[keep][-1])],
-            "fit_decay": float(a[keep][0] / a[keep][-1])}
+            "fit_decay": float(a[keep][0] / a[keep][-1]), "sound_fraction": sound}
+
+
+def heat_mode_fit(s, a, linear_slope, om, gam):
+    """The heat mode's decay rate from |rho_k| with the sound the start leaves (docs/md.md,
+    "Heat conductivity from the heat mode"): the melting lattice builds its pressure over some
+    collisions, and the sound wave this starts at the same k makes |rho_k| oscillate by ~10%
+    about the heat mode's exponential. A straight line through ln |rho_k| then depends on
+    where the window ends (6% too steep at phi = 0.2, l = 2). Fitted instead:
+        |rho_k| = | h exp(-lambda s) + b exp(-Gamma k^2 s) cos(c k s + p) |,
+    with h, lambda, b, p free and the sound's frequency c k and damping Gamma k^2 from theory
+    (sound_speed; theory(): Gamma with the Sonine-corrected Enskog coefficients). s is the
+    time here (a heat mode does not heat). Returns (-lambda, b/h)."""
+
+    def model(x, h, lam, b, p):
+        wave = h * np.exp(-lam * x) + b * np.exp(-gam * x) * np.cos(om * x + p)
+        return np.log(np.abs(wave) + 1e-300)
+
+    best = None
+    for p0 in np.linspace(0.0, 2.0 * math.pi, 8, endpoint=False):
+        try:
+            par, _ = curve_fit(model, s, np.log(a), p0=[a[0], -linear_slope, 0.05 * a[0], p0],
+                               sigma=1.0 / a, maxfev=20000)
+        except RuntimeError:
+            continue
+        chi2 = float(np.sum(((model(s, *par) - np.log(a)) * a) ** 2))
+        if best is None or chi2 < best[0]:
+            best = (chi2, par)
+    if best is None:
+        sys.exit("md_transport: the heat-mode fit with sound did not converge")
+    h, lam, b, _ = best[1]
+    return -lam, abs(b / h)
 
 
 def main():
@@ -119,14 +206,14 @@ def main():
     phi, kind = results[0]["phi"], results[0]["kind"]
     coef = KINDS[kind]
     g2 = henderson_g2(phi)
-    if coef == "eta":
-        enskog = 1.0 / g2 + 2.0 * phi + (1.0 + 8.0 / math.pi) * phi * phi * g2
-    else:
-        enskog = 1.0 / g2 + 3.0 * phi + (2.25 + 4.0 / math.pi) * phi * phi * g2
+    th = theory(phi)
+    enskog, sonine, tail = th[coef], th[coef + "_sonine"], th[coef + "_tail_slope"]
     for r in results:
         print(f"{r['run']}: {coef}/{coef}0 = {r['ratio']:.4f} (l = {r['mode_index']}, "
               f"k = {r['k']:.4f}/sigma; fit C = {r['fit_C'][0]:g}-{r['fit_C'][1]:g}, "
-              f"a fell {r['fit_decay']:.2f}x)")
+              f"a fell {r['fit_decay']:.2f}x"
+              + ("" if r["sound_fraction"] is None else f"; sound {r['sound_fraction']:.3f} of it")
+              + ")")
     values = np.array([r["ratio"] for r in results])
     mean = float(values.mean())
     if len(values) > 1:
@@ -138,11 +225,15 @@ def main():
               "seeds give one)")
     print(f"theory at phi = {phi:g} (g2 = {g2:.5f}): dense Enskog {enskog:.4f} "
           f"(md/Enskog = {mean / enskog:.3f}), the paper's 1/g2 {1 / g2:.4f} "
-          f"(md/paper = {mean * g2:.3f})")
+          f"(md/paper = {mean * g2:.3f}); with the converged Sonine factor {sonine:.4f} "
+          f"(md/that = {mean / sonine:.3f})")
+    print(f"the 2D long-time tail: d({coef}/{coef}0)/d ln(1/k) = {tail:.4f}, "
+          f"{100 * tail / sonine:.1f}% of it per factor e in k (mode coupling)")
     if args.json:
         pathlib.Path(args.json).write_text(json.dumps(
             {"coefficient": coef, "runs": results, "mean": mean, "standard_error": err,
-             "phi": phi, "g2": g2, "enskog": enskog, "prl2004": 1.0 / g2}, indent=2) + "\n")
+             "phi": phi, "g2": g2, "enskog": enskog, "prl2004": 1.0 / g2,
+             "enskog_sonine": sonine, "tail_slope": tail}, indent=2) + "\n")
         print(f"wrote {args.json}")
 
 

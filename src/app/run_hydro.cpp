@@ -140,6 +140,8 @@ HydroProblem::HydroProblem(const cases::CaseDocument& c) {
                                                                : hydro::TransportModel::kPrl2004;
   tp.eos = c.get_string("hydro.eos") == "ideal" ? hydro::Eos::kIdeal : hydro::Eos::kEnskog;
   tp.local_g2 = c.get_bool("hydro.transport.local_g2");
+  tp.eta_scale = c.get_float("hydro.transport.eta_scale");
+  tp.kappa_scale = c.get_float("hydro.transport.kappa_scale");
   if (c.has("collision.mu1")) tp.mu1 = c.get_float("collision.mu1");
   if (c.has("collision.q0")) tp.q0 = c.get_float("collision.q0");
   if (c.has("hydro.transport.eta_b1")) {

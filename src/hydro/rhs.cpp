@@ -86,6 +86,8 @@ void RightHandSide::derive(const Context& c, const Fields& f, unsigned needs) {
         d.kappa[k] = s * m.kappa;
         d.eta_bulk[k] = s * m.bulk;
       }
+      d.eta[k] *= p.eta_scale;
+      d.kappa[k] *= p.kappa_scale;
       if (!corrected) continue;
       const double dp = c.delta_prime_h * std::pow(f.theta[k], 0.1);  // delta'(T)
       d.eta[k] *= p.eta.factor(dp);

@@ -245,11 +245,13 @@ TEST_CASE("hydro's eps_T from delta' equals the collision model's eps(v_T(T))", 
   }
 }
 
-TEST_CASE("the transport corrections (1 + b1 delta' + b2 delta'^2) reach their effects", "[unit]") {
+TEST_CASE("the transport corrections (1 + b1 delta' + b2 delta'^2) and scales reach their effects",
+          "[unit]") {
   // Each of eta, kappa, mu (and zeta) is multiplied by its own factor (transport.hpp). On a
   // state where the factor is the same in every cell (Theta = 1, so delta' = delta'_h), the
   // effect's tendency is the uncorrected one times that factor. Theta nearly uniform for
-  // heat conduction, which needs a gradient of Theta: O(1e-7) off.
+  // heat conduction, which needs a gradient of Theta: O(1e-7) off. The same for
+  // hydro.transport.eta_scale and kappa_scale, in both transport models.
   const double b1 = 3.0, b2 = -20.0;
   auto tendency = [&](const std::string& effect, const hydro::TransportParams& tp) {
     Setup s(12, 10, 60.0, {effect}, "viscoelastic", tp);
@@ -268,6 +270,19 @@ TEST_CASE("the transport corrections (1 + b1 delta' + b2 delta'^2) reach their e
     s.rhs->evaluate(0.0, y.data(), f.data(), hydro::Which::kAll);
     return std::make_pair(f, s.frame->delta_prime(0.0));
   };
+  // The least-squares ratio of the tendencies of p (momentum) or of Theta, with and without.
+  auto ratio = [](const std::vector<double>& with, const std::vector<double>& base, bool momentum) {
+    const hydro::StateLayout L(hydro::Grid(12, 10, 60.0, 60.0));
+    const std::size_t from = momentum ? L.px() : L.theta();
+    double num = 0.0, den = 0.0, biggest = 0.0;
+    for (std::size_t k = from; k < from + L.n; ++k) {
+      num += with[k] * base[k];
+      den += base[k] * base[k];
+      biggest = std::max(biggest, std::abs(base[k]));
+    }
+    REQUIRE(biggest > 0.0);
+    return num / den;
+  };
   struct Case {
     std::string effect;
     hydro::Corrections hydro::TransportParams::*which;
@@ -284,17 +299,24 @@ TEST_CASE("the transport corrections (1 + b1 delta' + b2 delta'^2) reach their e
     REQUIRE(dp > 0.0);
     const double factor = 1.0 + b1 * dp + b2 * dp * dp;
     CHECK(std::abs(factor - 1.0) > 0.05);  // a factor that a missing correction would show
-    const hydro::StateLayout L(hydro::Grid(12, 10, 60.0, 60.0));
-    const std::size_t from = t.momentum ? L.px() : L.theta();
-    double num = 0.0, den = 0.0, biggest = 0.0;
-    for (std::size_t k = from; k < from + L.n; ++k) {
-      num += with[k] * base[k];
-      den += base[k] * base[k];
-      biggest = std::max(biggest, std::abs(base[k]));
-    }
-    REQUIRE(biggest > 0.0);
-    CHECK_THAT(num / den, Catch::Matchers::WithinRel(factor, 1e-5));
+    CHECK_THAT(ratio(with, base, t.momentum), Catch::Matchers::WithinRel(factor, 1e-5));
   }
+  struct Scale {
+    std::string effect;
+    double hydro::TransportParams::*which;
+    bool momentum;
+  };
+  for (const auto model : {hydro::TransportModel::kPrl2004, hydro::TransportModel::kEnskog})
+    for (const Scale& t : {Scale{"viscosity", &hydro::TransportParams::eta_scale, true},
+                           Scale{"heat_conduction", &hydro::TransportParams::kappa_scale, false}}) {
+      INFO("effect " << t.effect << ", enskog " << (model == hydro::TransportModel::kEnskog));
+      hydro::TransportParams plain, scaled;
+      plain.model = scaled.model = model;
+      scaled.*t.which = 1.37;
+      const auto base = tendency(t.effect, plain).first;
+      const auto with = tendency(t.effect, scaled).first;
+      CHECK_THAT(ratio(with, base, t.momentum), Catch::Matchers::WithinRel(1.37, 1e-5));
+    }
   hydro::TransportParams z;
   z.zeta = {b1, b2};
   Setup plain(4, 4, 10.0, {"cooling"}), zeta(4, 4, 10.0, {"cooling"}, "viscoelastic", z);

@@ -269,13 +269,16 @@ TEST_CASE("md elastic gas: the heat mode decays at the dense Enskog heat conduct
   // A temperature wave at uniform pressure (add_heat_wave: T = T0 (1 + A cos k x),
   // n = n0 (1 - a_n cos k x), a_n = A x 0.66227) is the elastic gas's heat mode. Its density
   // amplitude decays as d ln a / dt = -kappa k^2 / (n c_p), c_p = 2.03998 per disk
-  // (physics::Gas::heat_capacity_p; T stays T0 in the elastic gas). Theories at phi = 0.2,
-  // in units of kappa0 = (2/sigma) sqrt(T/(pi m)):
+  // (physics::Gas::heat_capacity_p; T stays T0 in the elastic gas). The start also leaves a
+  // sound wave at the same k (5-19% of the amplitude), which the straight line below takes
+  // in: it is steeper by ~6% here (docs/md.md, "Heat conductivity from the heat mode").
+  // Theories at phi = 0.2, in units of kappa0 = (2/sigma) sqrt(T/(pi m)):
   //   dense Enskog (Gass, J. Chem. Phys. 54, 1898 (1971)): 1/g2 + 3 phi + (9/4 + 4/pi) phi^2 g2
   //     = 1.5023 (hydro's "enskog");  the paper's kappa0/g2 = 0.7014 ("prl2004").
   // N = 1e4, k = 2 pi 2 / L, A = 0.3: the signed projection 2/N sum cos(k x) (a < 0: dense
-  // where cold) fitted from C = 5 until it has fallen by e, weighted by a^2. Over 16 seeds
-  // (tools/md_transport.py, 2026-12-17): 1.670, scatter 0.14, i.e. 1.11 +- 0.023 x Enskog.
+  // where cold) fitted from C = 5 until it has fallen by e, weighted by a^2. Over 16 seeds the
+  // same straight line gave 1.670, scatter 0.14 (1.11 +- 0.023 x Enskog); tools/md_transport.py,
+  // which fits the sound too, 1.567 +- 0.036 (1.04 x Enskog; 2026-12-17).
   // The mean of four (statistical error ~4.6%) is asserted within 25% of Enskog, and above
   // 1.6 kappa0/g2: the two theories differ by 2.14x.
   const Box b(10000);

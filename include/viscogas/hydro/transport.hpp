@@ -19,7 +19,7 @@
 // stress gains eta_b delta_ij div u), all at their elastic values to first Sonine order
 // (physics::enskog_disk_transport, gas.hpp: Gass 1971). `prl2004` keeps only their first
 // terms, eta0/g2 and kappa0/g2 (eta_b = 0): at phi = 0.2 eta and kappa are 0.54 and 0.47
-// times Enskog's, and the md's shear waves decay at 1.05-1.10 times Enskog's rate (docs/md.md,
+// times Enskog's, and the md's shear waves decay at 1.05-1.11 times Enskog's rate (docs/md.md,
 // "Viscosity from a shear wave"). mu and zeta are those of prl2004 in both models.
 
 #include <viscogas/physics/collision_model.hpp>
@@ -46,6 +46,10 @@ struct TransportParams {
   double mu1 = 1.811;  // paper, after Eq. (12)
   double q0 = 0.173;   // paper, after Eq. (3)
   Corrections eta, kappa, mu, zeta;
+  // hydro.transport.eta_scale, kappa_scale: multiply the model's eta and kappa (not eta_b, not
+  // the mu built on kappa0/g2). 1.08 and 1.05 are the md's effective values over enskog's at the
+  // box scale of N = 1e4 (Sonine orders and the 2D long-time tail; docs/md-vs-hydro.md).
+  double eta_scale = 1.0, kappa_scale = 1.0;
 };
 
 class Transport {
