@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# tools/md_transport.py's heat-mode fit on synthetic data: a heat mode h exp(-lambda t) with a
+# damped sound wave b exp(-gamma t) cos(omega t + p) on top (b/h = 0.12, as phi = 0.2, l = 2
+# leaves; omega, gamma as there; 1% noise per row). The fit with the sound must recover
+# lambda within 1%; a straight line through ln |a| misses it by more than 3% for some phase
+# (by up to 11.5% here, 6% in the md), so the data do test the sound term.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+/usr/bin/python3 - "$root/tools" <<'PY'
+import sys
+import numpy as np
+sys.path.insert(0, sys.argv[1])
+from md_transport import heat_mode_fit
+lam, om, gam = 0.0136, 0.139, 0.0106
+rng = np.random.default_rng(3)
+t = np.arange(4.0, 74.0, 0.5)  # C = 5 until the heat mode has fallen by e, as the tool's window
+for p in (0.0, 1.3, 2.6, 4.3):
+    a = np.abs(np.exp(-lam * t) + 0.12 * np.exp(-gam * t) * np.cos(om * t + p))
+    a *= 1.0 + 0.01 * rng.standard_normal(t.size)
+    line = np.polyfit(t, np.log(a), 1, w=a)[0]
+    slope, sound = heat_mode_fit(t, a, line, om, gam)
+    print(f"phase {p}: fit {-slope / lam:.4f}, straight line {-line / lam:.4f}, sound {sound:.3f}")
+    assert abs(-slope / lam - 1.0) < 0.01, ("fit with sound", -slope / lam)
+    assert abs(sound - 0.12) < 0.02, ("sound fraction", sound)
+worst = max(abs(-np.polyfit(t, np.log(np.abs(np.exp(-lam * t) + 0.12 * np.exp(-gam * t)
+        * np.cos(om * t + p))), 1)[0] / lam - 1.0) for p in (0.0, 1.3, 2.6, 4.3))
+assert worst > 0.03, ("a straight line would do as well; the test no longer tests", worst)
+print("ok")
+PY
