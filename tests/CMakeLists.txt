@@ -42,9 +42,9 @@ set_tests_properties("cli: tools/md_ensemble.py runs, summarises and resumes see
 add_test(NAME "cli: tools/convergence.py runs tolerance and step studies"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_convergence.sh $<TARGET_FILE:viscogas>)
 set_tests_properties("cli: tools/convergence.py runs tolerance and step studies" PROPERTIES LABELS cli)
-add_test(NAME "cli: tools/md_transport.py recovers a heat mode's decay under a sound wave"
+add_test(NAME "cli: tools/md_transport.py's fits recover a heat mode under a sound wave and a line in ln(1/k)"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_md_transport_fit.sh)
-set_tests_properties("cli: tools/md_transport.py recovers a heat mode's decay under a sound wave"
+set_tests_properties("cli: tools/md_transport.py's fits recover a heat mode under a sound wave and a line in ln(1/k)"
                      PROPERTIES LABELS cli)
 add_test(NAME "cli: tools/sonine_disks.py gives eta0 and kappa0 at order 1 and rises with the order"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sonine_disks.sh)

@@ -21,8 +21,10 @@ must hold the wave's index. A heat-mode run also holds the sound its start leave
 k: that fit is of the heat mode and a damped sound wave together (heat_mode_fit).
 
 It prints eta / eta0 (or kappa / kappa0) for each run, eta0 = (1/(2 sigma)) sqrt(m T0 / pi),
-kappa0 = (2/sigma) sqrt(T0/(pi m)), their mean and its standard error, and two theories at
-the gas's phi (Henderson's g2):
+kappa0 = (2/sigma) sqrt(T0/(pi m)), their mean and its standard error at each wavenumber k
+(runs of several k, by mode_index or N, are not averaged together; with two seeds or more
+at each of several k it fits the means to a + b ln(1/k), the tail below), and these theories
+at the gas's phi (Henderson's g2):
   - dense Enskog (D. M. Gass, J. Chem. Phys. 54, 1898 (1971)), hydro's transport model
     "enskog": eta/eta0 = 1/g2 + 2 phi + (1 + 8/pi) phi^2 g2,
     kappa/kappa0 = 1/g2 + 3 phi + (9/4 + 4/pi) phi^2 g2;
@@ -214,27 +216,67 @@ def main():
               f"a fell {r['fit_decay']:.2f}x"
               + ("" if r["sound_fraction"] is None else f"; sound {r['sound_fraction']:.3f} of it")
               + ")")
-    values = np.array([r["ratio"] for r in results])
-    mean = float(values.mean())
-    if len(values) > 1:
-        err = float(values.std(ddof=1) / math.sqrt(len(values)))
-        print(f"mean of {len(values)}: {coef}/{coef}0 = {mean:.4f} +- {err:.4f} (standard error)")
-    else:
-        err = None
-        print(f"mean of 1: {coef}/{coef}0 = {mean:.4f} (one run: no standard error; several "
-              "seeds give one)")
-    print(f"theory at phi = {phi:g} (g2 = {g2:.5f}): dense Enskog {enskog:.4f} "
-          f"(md/Enskog = {mean / enskog:.3f}), the paper's 1/g2 {1 / g2:.4f} "
-          f"(md/paper = {mean * g2:.3f}); with the converged Sonine factor {sonine:.4f} "
-          f"(md/that = {mean / sonine:.3f})")
+    # One mean per wavenumber: the coefficient grows as ln(1/k) (the tail), so runs of
+    # different k (mode_index or N) are not averaged together.
+    groups = {}
+    for r in results:
+        groups.setdefault(round(r["k"], 12), []).append(r["ratio"])
+    by_k = []
+    for k in sorted(groups, reverse=True):
+        v = np.array(groups[k])
+        err = float(v.std(ddof=1) / math.sqrt(len(v))) if len(v) > 1 else None
+        by_k.append({"k": k, "runs": len(v), "mean": float(v.mean()), "standard_error": err})
+    for g in by_k:
+        m, err = g["mean"], g["standard_error"]
+        at = f" at k = {g['k']:.4f}/sigma" if len(by_k) > 1 else ""
+        if err is None:
+            print(f"mean of 1{at}: {coef}/{coef}0 = {m:.4f} (one run: no standard error; several "
+                  "seeds give one)")
+        else:
+            print(f"mean of {g['runs']}{at}: {coef}/{coef}0 = {m:.4f} +- {err:.4f} (standard error)")
+    print(f"theory at phi = {phi:g} (g2 = {g2:.5f}): dense Enskog {enskog:.4f}, the paper's 1/g2 "
+          f"{1 / g2:.4f}, with the converged Sonine factor {sonine:.4f}")
+    for g in by_k:
+        at = f"k = {g['k']:.4f}: " if len(by_k) > 1 else ""
+        print(f"  {at}md/Enskog = {g['mean'] / enskog:.3f}, md/paper = {g['mean'] * g2:.3f}, "
+              f"md/Sonine-converged = {g['mean'] / sonine:.3f}")
     print(f"the 2D long-time tail: d({coef}/{coef}0)/d ln(1/k) = {tail:.4f}, "
           f"{100 * tail / sonine:.1f}% of it per factor e in k (mode coupling)")
+    fit = tail_fit(by_k, tail, sonine) if len(by_k) > 1 else None
+    if fit is not None:
+        print(f"measured: {coef}/{coef}0 = a + b ln(1/k) over {len(by_k)} wavenumbers: "
+              f"b = {fit['slope']:.4f} +- {fit['slope_error']:.4f} (mode coupling {tail:.4f}), "
+              f"chi^2 = {fit['chi2']:.2f} for {len(by_k) - 2}; the line meets the Sonine-converged "
+              f"value at the wavelength {fit['crossover_wavelength']:.3g} sigma")
+    elif len(by_k) > 1:
+        print("(the ln(1/k) fit needs at least two seeds at each wavenumber)")
+    single = by_k[0] if len(by_k) == 1 else {"mean": None, "standard_error": None}
     if args.json:
         pathlib.Path(args.json).write_text(json.dumps(
-            {"coefficient": coef, "runs": results, "mean": mean, "standard_error": err,
+            {"coefficient": coef, "runs": results, "mean": single["mean"],
+             "standard_error": single["standard_error"], "by_k": by_k, "tail_fit": fit,
              "phi": phi, "g2": g2, "enskog": enskog, "prl2004": 1.0 / g2,
              "enskog_sonine": sonine, "tail_slope": tail}, indent=2) + "\n")
         print(f"wrote {args.json}")
+
+
+def tail_fit(by_k, tail, sonine):
+    """Weighted least squares of the means against ln(1/k): slope and its error, chi^2, and the
+    wavelength 2 pi / k_c where the line reaches the Sonine-converged value (None without a
+    standard error at every k)."""
+    if any(g["standard_error"] is None for g in by_k):
+        return None
+    k = np.array([g["k"] for g in by_k])
+    y = np.array([g["mean"] for g in by_k])
+    w = 1.0 / np.array([g["standard_error"] for g in by_k]) ** 2
+    X = np.vstack([np.ones_like(k), np.log(1.0 / k)]).T
+    cov = np.linalg.inv(X.T @ (w[:, None] * X))
+    a, b = cov @ X.T @ (w * y)
+    chi2 = float(np.sum(w * (a + b * np.log(1.0 / k) - y) ** 2))
+    kc = math.exp((a - sonine) / b) if b > 0 else None
+    return {"slope": float(b), "slope_error": float(math.sqrt(cov[1, 1])), "intercept": float(a),
+            "chi2": chi2, "mode_coupling_slope": tail,
+            "crossover_wavelength": 2.0 * math.pi / kc if kc else float("nan")}
 
 
 if __name__ == "__main__":

@@ -123,6 +123,11 @@ expect 2 "hydro.transport.kappa_scale: expected a number > 0" -- "$bin" check pr
 expect 0 "" -- "$bin" run md-shear-wave --quiet --set gas.N=2000 --set md.initial.mode_index=1 --set md.end.value=120 --out "$tmp/sw"
 expect 0 "mean of 1: eta/eta0 = " -- /usr/bin/python3 "$tools/md_transport.py" "$tmp/sw" --json "$tmp/sw.json"
 also "dense Enskog 1.3036"
+# Runs of two wavenumbers: one mean each, not one of both.
+expect 0 "" -- "$bin" run md-shear-wave --quiet --set gas.N=2000 --set md.initial.mode_index=2 --set md.end.value=40 --out "$tmp/sw2"
+expect 0 "mean of 1 at k = 0.0709/sigma: eta/eta0 = " -- /usr/bin/python3 "$tools/md_transport.py" "$tmp/sw" "$tmp/sw2"
+also "mean of 1 at k = 0.1418/sigma: eta/eta0 = "
+also "(the ln(1/k) fit needs at least two seeds at each wavenumber)"
 [ -s "$tmp/sw.json" ] || { echo "FAIL: md_transport.py wrote no JSON"; fail=1; }
 expect 1 "did not start from a shear or heat wave" -- /usr/bin/python3 "$tools/md_transport.py" "$tmp/m"
 expect 1 "holds a run of the hydro module, not md" -- /usr/bin/python3 "$tools/md_transport.py" "$tmp/h8"

@@ -3,7 +3,8 @@
 # damped sound wave b exp(-gamma t) cos(omega t + p) on top (b/h = 0.12, as phi = 0.2, l = 2
 # leaves; omega, gamma as there; 1% noise per row). The fit with the sound must recover
 # lambda within 1%; a straight line through ln |a| misses it by more than 3% for some phase
-# (by up to 11.5% here, 6% in the md), so the data do test the sound term.
+# (by up to 11.5% here, 6% in the md), so the data do test the sound term. Then the
+# ln(1/k) fit of the means at several wavenumbers (tail_fit), on an exact line.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 /usr/bin/python3 - "$root/tools" <<'PY'
@@ -25,5 +26,14 @@ for p in (0.0, 1.3, 2.6, 4.3):
 worst = max(abs(-np.polyfit(t, np.log(np.abs(np.exp(-lam * t) + 0.12 * np.exp(-gam * t)
         * np.cos(om * t + p))), 1)[0] / lam - 1.0) for p in (0.0, 1.3, 2.6, 4.3))
 assert worst > 0.03, ("a straight line would do as well; the test no longer tests", worst)
+# The ln(1/k) fit of the means at several k (tail_fit): an exact line a + b ln(1/k) comes back.
+from md_transport import tail_fit
+by_k = [{"k": k, "mean": 1.2 + 0.05 * np.log(1 / k), "standard_error": 0.01}
+        for k in (0.1, 0.05, 0.02)]
+fit = tail_fit(by_k, 0.061, 1.3)
+assert abs(fit["slope"] - 0.05) < 1e-12 and fit["chi2"] < 1e-20, fit
+assert abs(fit["crossover_wavelength"] - 2 * np.pi / np.exp((1.2 - 1.3) / 0.05)) < 1e-9, fit
+by_k[0]["standard_error"] = None
+assert tail_fit(by_k, 0.061, 1.3) is None
 print("ok")
 PY
