@@ -78,11 +78,14 @@ def quadrature(order):
     return w, (v1, v2, v1p, v2p)
 
 
-def single_average(order):
-    """Nodes and weights of int f0(v) (...) dv, f0 = exp(-v^2)/pi."""
-    hx, hw = roots_hermite(2 * order + 6)
-    vx, vy = (a.ravel() for a in np.meshgrid(hx, hx, indexing="ij"))
-    return np.outer(hw, hw).ravel() / math.pi, vx, vy
+def single_average(points, dim=2):
+    """Weights W and nodes V (one row per node) of int f0(v) (...) d^dim v, f0 = exp(-v^2) /
+    pi^(dim/2): Gauss-Hermite with `points` per component, exact for polynomials of degree
+    below 2 points in each."""
+    x, w = roots_hermite(points)
+    V = np.stack([c.ravel() for c in np.meshgrid(*([x] * dim), indexing="ij")], axis=1)
+    W = np.prod(np.stack([c.ravel() for c in np.meshgrid(*([w] * dim), indexing="ij")]), axis=0)
+    return W / math.pi ** (dim / 2.0), V
 
 
 def coefficient(basis, source, order):
@@ -90,7 +93,8 @@ def coefficient(basis, source, order):
     w, (v1, v2, v1p, v2p) = quadrature(order)
     delta = [basis(p, *v1p) + basis(p, *v2p) - basis(p, *v1) - basis(p, *v2) for p in range(order)]
     A = np.array([[np.sum(w * dp * dq) for dq in delta] for dp in delta])
-    sw, vx, vy = single_average(order)
+    sw, V = single_average(2 * order + 6)
+    vx, vy = V[:, 0], V[:, 1]
     s = np.array([np.sum(sw * source(vx, vy) * basis(p, vx, vy)) for p in range(order)])
     return float(s @ np.linalg.solve(A, s))
 
@@ -134,10 +138,7 @@ def monte_carlo_order2(dim, samples, seed=1):
         for name, basis in (("eta", shear), ("kappa", heat)):
             d = [f(v1p) + f(v2p) - f(v1) - f(v2) for f in basis]
             A[name] += [[np.mean(np.abs(gn) * x * y) for y in d] for x in d]
-    x, w = roots_hermite(12)
-    grid = np.meshgrid(*([x] * dim), indexing="ij")
-    V = np.stack([c.ravel() for c in grid], axis=1)
-    W = np.prod(np.stack([c.ravel() for c in np.meshgrid(*([w] * dim), indexing="ij")]), axis=0)
+    W, V = single_average(12, dim)
     v2s = np.sum(V * V, axis=1)
     src = {"eta": [np.sum(W * (V[:, 0] * V[:, 1]) * f(V)) for f in shear],
            "kappa": [np.sum(W * (v2s - (dim + 2) / 2.0) * V[:, 0] * f(V)) for f in heat]}

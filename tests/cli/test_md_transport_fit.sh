@@ -15,16 +15,16 @@ from md_transport import heat_mode_fit
 lam, om, gam = 0.0136, 0.139, 0.0106
 rng = np.random.default_rng(3)
 t = np.arange(4.0, 74.0, 0.5)  # C = 5 until the heat mode has fallen by e, as the tool's window
+worst = 0.0  # the straight line's largest miss over the phases
 for p in (0.0, 1.3, 2.6, 4.3):
     a = np.abs(np.exp(-lam * t) + 0.12 * np.exp(-gam * t) * np.cos(om * t + p))
     a *= 1.0 + 0.01 * rng.standard_normal(t.size)
     line = np.polyfit(t, np.log(a), 1, w=a)[0]
+    worst = max(worst, abs(-line / lam - 1.0))
     slope, sound = heat_mode_fit(t, a, line, om, gam)
     print(f"phase {p}: fit {-slope / lam:.4f}, straight line {-line / lam:.4f}, sound {sound:.3f}")
     assert abs(-slope / lam - 1.0) < 0.01, ("fit with sound", -slope / lam)
     assert abs(sound - 0.12) < 0.02, ("sound fraction", sound)
-worst = max(abs(-np.polyfit(t, np.log(np.abs(np.exp(-lam * t) + 0.12 * np.exp(-gam * t)
-        * np.cos(om * t + p))), 1)[0] / lam - 1.0) for p in (0.0, 1.3, 2.6, 4.3))
 assert worst > 0.03, ("a straight line would do as well; the test no longer tests", worst)
 # The ln(1/k) fit of the means at several k (tail_fit): an exact line a + b ln(1/k) comes back.
 from md_transport import tail_fit
