@@ -30,6 +30,10 @@ void run_linear(const cases::CaseDocument& c, const RunOptions& opts, const io::
     s.coefficients.kappa_factor = gas.g2() * e.kappa;
     s.coefficients.bulk_factor = gas.g2() * e.bulk;
   }
+  // linear.transport.eta_scale, kappa_scale: on either model's eta and kappa (not the bulk
+  // viscosity), as hydro's keys of the same names.
+  s.coefficients.eta_factor *= c.get_float("linear.transport.eta_scale");
+  s.coefficients.kappa_factor *= c.get_float("linear.transport.kappa_scale");
   s.system = c.get_string("linear.system") == "shear" ? linear::LinearSystem::kShear
                                                       : linear::LinearSystem::kModes;
 
@@ -79,6 +83,8 @@ void run_linear(const cases::CaseDocument& c, const RunOptions& opts, const io::
                      {"mu1", s.coefficients.mu1},
                      {"frozen", s.coefficients.frozen},
                      {"transport_model", c.get_string("linear.transport.model")},
+                     {"eta_scale", c.get_float("linear.transport.eta_scale")},
+                     {"kappa_scale", c.get_float("linear.transport.kappa_scale")},
                      {"eta_factor", s.coefficients.eta_factor},
                      {"kappa_factor", s.coefficients.kappa_factor},
                      {"bulk_factor", s.coefficients.bulk_factor}};

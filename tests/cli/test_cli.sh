@@ -115,10 +115,11 @@ also "(hydro, transport model prl2004)"
 [ -s "$tmp/cmp.png" ] && [ -s "$tmp/cmp.json" ] || { echo "FAIL: compare_md_hydro.py wrote no PNG or JSON"; fail=1; }
 expect 1 "not of the same gas (gas.N = 1000 against 100000)" -- /usr/bin/python3 "$tools/compare_md_hydro.py" "$tmp/m" "$tmp/h"
 expect 1 "holds a run of the hydro module, not md" -- /usr/bin/python3 "$tools/compare_md_hydro.py" "$tmp/h8" "$tmp/h8"
-# hydro with scaled transport coefficients: named by the comparison; a scale must be > 0.
+# hydro with scaled transport coefficients: named by the comparison; a scale must be > 0 (linear too).
 expect 0 "" -- "$bin" run prl2004-hd --quiet --set gas.N=1000 --set hydro.nx=8 --set hydro.ny=8 --set hydro.end.value=20 --set hydro.transport.eta_scale=1.08 --out "$tmp/h8s"
 expect 0 "(hydro, transport model prl2004, eta x 1.08)" -- /usr/bin/python3 "$tools/compare_md_hydro.py" "$tmp/m" "$tmp/h8s" --png "$tmp/cmps.png" --json "$tmp/cmps.json"
 expect 2 "hydro.transport.kappa_scale: expected a number > 0" -- "$bin" check prl2004-hd --set hydro.transport.kappa_scale=0.0
+expect 2 "linear.transport.eta_scale: expected a number > 0" -- "$bin" check linear-shear --set linear.transport.eta_scale=-1.0
 # The md's shear viscosity from a shear wave (md-shear-wave, 2000 disks: a second).
 expect 0 "" -- "$bin" run md-shear-wave --quiet --set gas.N=2000 --set md.initial.mode_index=1 --set md.end.value=120 --out "$tmp/sw"
 expect 0 "mean of 1: eta/eta0 = " -- /usr/bin/python3 "$tools/md_transport.py" "$tmp/sw" --json "$tmp/sw.json"

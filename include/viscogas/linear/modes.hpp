@@ -37,7 +37,8 @@ struct LinearCoefficients {
   double mu1 = 1.811;  // paper, after Eq. (12)
   // Frozen coefficients: delta' held at its tau = 0 value 2^(1/10) delta.
   bool frozen = false;
-  // Transport relative to the paper's (prl2004: 1, 1, 0): F_eta, F_kappa, F_b above.
+  // Transport relative to the paper's (prl2004: 1, 1, 0): F_eta, F_kappa, F_b above, with
+  // linear.transport.eta_scale and kappa_scale multiplied into F_eta and F_kappa (run_linear.cpp).
   double eta_factor = 1.0, kappa_factor = 1.0, bulk_factor = 0.0;
 
   double beta() const;                   // 2^(9/10) q0
