@@ -165,10 +165,11 @@ def measure(run_dir):
 
 def heat_mode_fit(s, a, linear_slope, om, gam):
     """The heat mode's decay rate from |rho_k| with the sound the start leaves (docs/md.md,
-    "Heat conductivity from the heat mode"): the melting lattice builds its pressure over some
-    collisions, and the sound wave this starts at the same k makes |rho_k| oscillate by ~10%
-    about the heat mode's exponential. A straight line through ln |rho_k| then depends on
-    where the window ends (6% too steep at phi = 0.2, l = 2). Fitted instead:
+    "Heat conductivity from the heat mode"): a start that is the heat mode only to first order
+    leaves a sound wave at the same k (2-3% of the heat mode's amplitude; 5-11% before the
+    start had the mode's own flow), which makes |rho_k| oscillate about the heat mode's
+    exponential. A straight line through ln |rho_k| then depends on where the window ends (it
+    was 6% too steep at phi = 0.2, l = 2, with the start without the flow). Fitted instead:
         |rho_k| = | h exp(-lambda s) + b exp(-Gamma k^2 s) cos(c k s + p) |,
     with h, lambda, b, p free and the sound's frequency c k and damping Gamma k^2 from theory
     (sound_speed; theory(): Gamma with the Sonine-corrected Enskog coefficients). s is the

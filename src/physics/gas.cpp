@@ -61,6 +61,11 @@ double Gas::heat_capacity_p() const {
   return 1.0 + z * z / (z + phi_dz);
 }
 
+double Gas::thermal_diffusivity() const {
+  const double kappa0 = (2.0 / sigma) * std::sqrt(T0 / (pi * mass));
+  return enskog_disk_transport(phi).kappa * kappa0 / (number_density() * heat_capacity_p());
+}
+
 double Gas::pressure(double T, double eps) const {
   return number_density() * T * compressibility(eps);
 }

@@ -228,9 +228,9 @@ TEST_CASE("md elastic gas: a shear wave decays at the dense Enskog viscosity, no
 
 TEST_CASE("md initial waves: the flow and temperature profiles asked for, no net momentum",
           "[md]") {
-  // add_velocity_wave and add_temperature_wave on the lattice start of 10 000 disks: the
-  // projections 2/N sum f(x) sin/cos(k x) give the amplitudes (to the thermal noise,
-  // ~sqrt(2/N) = 0.014 of v_T), and the total momentum is zero to round-off.
+  // add_velocity_wave, add_temperature_wave and add_heat_wave on the lattice start of 10 000 disks:
+  // the projections 2/N sum f(x) sin/cos(k x) give the amplitudes (to the thermal noise, ~sqrt(2/N)
+  // = 0.014 of v_T), and the total momentum is zero to round-off.
   const Box b(10000);
   const double k = 2.0 * std::numbers::pi * 3 / b.L, vt = std::sqrt(2.0);
   auto base = [&] { return md::initial_disks(b.n, b.L, 1.0, 1.0, 1.0, 4); };
@@ -263,23 +263,36 @@ TEST_CASE("md initial waves: the flow and temperature profiles asked for, no net
   CHECK(std::abs(2.0 * proj / mean - 0.3) < 0.06);
   CHECK(std::abs(mean / b.n - 1.0) < 0.03);
   CHECK(momentum(d) < 1e-10 * b.n);
+  // add_heat_wave: the columns moved to x = X + (a_n/k) sin(k X) give 2/N sum cos(k x) =
+  // -2 J1(a_n) = -0.1990 for a_n = 0.2 (Jacobi-Anger; the lattice leaves no noise to speak
+  // of), and the mode's flow u_x = -flow_speed sin(k x) (here 0.2 v_T, above the noise).
+  d = base();
+  md::add_heat_wave(d, b.L, 1.0, 0.3, 0.2, 0.2 * vt, 3);
+  double rho = 0, flow = 0;
+  for (const auto& x : d) {
+    rho += std::cos(k * x.x);
+    flow += x.ux * std::sin(k * x.x);
+  }
+  CHECK(std::abs(2.0 * rho / b.n + 0.1990) < 2e-3);
+  CHECK(std::abs(2.0 * flow / b.n / vt + 0.2) < 0.03);
+  CHECK(momentum(d) < 1e-10 * b.n);
 }
 
 TEST_CASE("md elastic gas: the heat mode decays at the dense Enskog heat conductivity", "[md]") {
-  // A temperature wave at uniform pressure (add_heat_wave: T = T0 (1 + A cos k x),
-  // n = n0 (1 - a_n cos k x), a_n = A x 0.66227) is the elastic gas's heat mode. Its density
-  // amplitude decays as d ln a / dt = -kappa k^2 / (n c_p), c_p = 2.03998 per disk
-  // (physics::Gas::heat_capacity_p; T stays T0 in the elastic gas). The start also leaves a
-  // sound wave at the same k (5-19% of the amplitude), which the straight line below takes
-  // in: it is steeper by ~6% here (docs/md.md, "Heat conductivity from the heat mode").
+  // A temperature wave at uniform pressure with its flow (add_heat_wave: T = T0 (1 + A cos k x),
+  // n = n0 (1 - a_n cos k x), a_n = A x 0.66227, u_x = -D_T k a_n sin(k x)) is the elastic
+  // gas's heat mode. Its density amplitude decays as d ln a / dt = -kappa k^2 / (n c_p),
+  // c_p = 2.03998 per disk (physics::Gas::heat_capacity_p; T stays T0 in the elastic gas). The
+  // start also leaves a sound wave at the same k (3% of the amplitude; 11% without the flow),
+  // which the straight line below takes in (docs/md.md, "Heat conductivity from the heat mode").
   // Theories at phi = 0.2, in units of kappa0 = (2/sigma) sqrt(T/(pi m)):
   //   dense Enskog (Gass, J. Chem. Phys. 54, 1898 (1971)): 1/g2 + 3 phi + (9/4 + 4/pi) phi^2 g2
   //     = 1.5023 (hydro's "enskog");  the paper's kappa0/g2 = 0.7014 ("prl2004").
   // N = 1e4, k = 2 pi 2 / L, A = 0.3: the signed projection 2/N sum cos(k x) (a < 0: dense
-  // where cold) fitted from C = 5 until it has fallen by e, weighted by a^2. Over 16 seeds the
-  // same straight line gave 1.670, scatter 0.14 (1.11 +- 0.023 x Enskog); tools/md_transport.py,
-  // which fits the sound too, 1.567 +- 0.036 (1.04 x Enskog; 2026-12-17).
-  // The mean of four (statistical error ~4.6%) is asserted within 25% of Enskog, and above
+  // where cold) fitted from C = 5 until it has fallen by e, weighted by a^2. Over 64 seeds
+  // tools/md_transport.py's straight line (through |rho_k|) gives 1.507, scatter 0.15, and its
+  // fit with the sound 1.527 +- 0.021 (1.02 x Enskog; 2026-12-17, the twenty-first session).
+  // The mean of four (statistical error ~5%) is asserted within 25% of Enskog, and above
   // 1.6 kappa0/g2: the two theories differ by 2.14x.
   const Box b(10000);
   const physics::ElasticModel el;
@@ -291,7 +304,8 @@ TEST_CASE("md elastic gas: the heat mode decays at the dense Enskog heat conduct
   const int seeds = 4;
   for (int seed = 1; seed <= seeds; ++seed) {
     auto disks = md::initial_disks(b.n, b.L, 1.0, 1.0, 1.0, static_cast<std::uint64_t>(seed));
-    md::add_heat_wave(disks, b.L, 1.0, A, A * b.gas.isobaric_density_response(), 2);
+    const double a_n = A * b.gas.isobaric_density_response();
+    md::add_heat_wave(disks, b.L, 1.0, A, a_n, b.gas.thermal_diffusivity() * k * a_n, 2);
     md::Engine e(b.L, 1.0, 1.0, el, std::move(disks));
     e.run(5 * b.n / 2);
     DecayFit fit;

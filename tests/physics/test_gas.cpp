@@ -1,6 +1,8 @@
 // Kinetic quantities of the paper's gas against the numbers of physics.md section 1
 // (derived there from the formulas of Brilliantov et al., PRL 2004, for phi = 0.2, T0 = 1).
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
 #include <viscogas/physics/gas.hpp>
 
 using Catch::Matchers::WithinRel;
@@ -42,7 +44,7 @@ TEST_CASE("dense Enskog transport of disks: Gass's coefficients, and the dilute 
   CHECK(d.bulk < 1e-17);
 }
 
-TEST_CASE("heat mode of the elastic gas: isobaric density response and c_p", "[unit]") {
+TEST_CASE("heat mode of the elastic gas: isobaric density response, c_p and D_T", "[unit]") {
   // Ideal gas (phi -> 0): n T uniform, so -(d ln n/d ln T)_P = 1, and c_p = 2 in 2D.
   const Gas dilute{.phi = 1e-9};
   CHECK_THAT(dilute.isobaric_density_response(), WithinRel(1.0, 1e-8));
@@ -52,4 +54,12 @@ TEST_CASE("heat mode of the elastic gas: isobaric density response and c_p", "[u
   const Gas g{.phi = 0.2};
   CHECK_THAT(g.isobaric_density_response(), WithinRel(0.662273, 1e-5));
   CHECK_THAT(g.heat_capacity_p(), WithinRel(2.039976, 1e-5));
+  // D_T = kappa / (n c_p): dense Enskog's 1.50230 kappa0, kappa0 = (2/sigma) sqrt(T/(pi m)),
+  // n = 4 phi/(pi sigma^2) = 0.254648: 3.26323; the dilute gas's kappa0 / (2 n) by hand.
+  CHECK_THAT(g.thermal_diffusivity(), WithinRel(3.26323, 1e-5));
+  CHECK_THAT(dilute.thermal_diffusivity(),
+             WithinRel(2.0 / std::sqrt(std::numbers::pi) / (2.0 * dilute.number_density()), 1e-8));
+  // It scales as sigma sqrt(T/m) (length^2 / time).
+  const Gas hot{.phi = 0.2, .sigma = 2.0, .mass = 1.0, .T0 = 4.0};
+  CHECK_THAT(hot.thermal_diffusivity(), WithinRel(2.0 * 2.0 * g.thermal_diffusivity(), 1e-12));
 }

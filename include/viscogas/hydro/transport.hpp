@@ -48,7 +48,7 @@ struct TransportParams {
   Corrections eta, kappa, mu, zeta;
   // hydro.transport.eta_scale, kappa_scale: multiply the model's eta and kappa (not eta_b, not
   // the mu built on kappa0/g2). At the box scale of N = 1e4 the md's eta and kappa are 1.09 and
-  // 1.07 times enskog's (Sonine orders and the 2D long-time tail, docs/md.md); with eta x 1.08
+  // 1.065 times enskog's (Sonine orders and the 2D long-time tail, docs/md.md); with eta x 1.08
   // hydro's late cooling follows the md's within 5% (docs/md-vs-hydro.md).
   double eta_scale = 1.0, kappa_scale = 1.0;
 };

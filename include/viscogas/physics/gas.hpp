@@ -34,6 +34,9 @@ struct Gas {
   // c_v = 1, k_B = 1; c_p - c_v = (T/n^2) (dP/dT)_n^2 / (dP/dn)_T).
   double isobaric_density_response() const;
   double heat_capacity_p() const;
+  // D_T = kappa / (n c_p) at T0, kappa dense Enskog's (enskog_disk_transport): a heat mode
+  // of wavenumber k decays at D_T k^2.
+  double thermal_diffusivity() const;
   double pressure(double T, double eps) const;
   // Side of the periodic square box holding N disks at packing fraction phi.
   double box_side(double N) const;
