@@ -1,7 +1,24 @@
-// Keys every case has: description, module, seed, [gas], [collision], [output].
+// Keys every case has: description, module, seed, [gas], [collision], [output]; and the
+// transport scale keys that hydro and linear share (add_transport_scale_keys).
+#include <fmt/format.h>
+
 #include <viscogas/cases/schema.hpp>
 
 namespace viscogas::cases {
+
+void add_transport_scale_keys(Schema& s, const std::string& module, const std::string& scope,
+                              const std::string& doc) {
+  for (const char* coef : {"eta", "kappa"})
+    s.keys.push_back({.path = fmt::format("{}.transport.{}_scale", module, coef),
+                      .type = ValueType::kFloat,
+                      .description = fmt::format("multiplies the transport model's {}{} (1: the "
+                                                 "model's own; the md's effective values, {})",
+                                                 coef, scope, doc),
+                      .default_toml = "1.0",
+                      .min = 0.0,
+                      .min_exclusive = true,
+                      .when = {Condition{"module", {module}}}});
+}
 
 void add_common_schema(Schema& s) {
   const Condition viscoelastic{"collision.model", {"viscoelastic"}};

@@ -83,17 +83,8 @@ void add_hydro_schema(Schema& s) {
                .default_toml = "\"prl2004\"",
                .choices = {"prl2004", "enskog"},
                .when = {hydro}});
-  for (const char* coef : {"eta", "kappa"})
-    k.push_back({.path = fmt::format("hydro.transport.{}_scale", coef),
-                 .type = ValueType::kFloat,
-                 .description = fmt::format(
-                     "multiplies the transport model's {} everywhere (1: the model's own; the "
-                     "md's effective values, docs/md-vs-hydro.md, \"Beyond first-order Enskog\")",
-                     coef),
-                 .default_toml = "1.0",
-                 .min = 0.0,
-                 .min_exclusive = true,
-                 .when = {hydro}});
+  add_transport_scale_keys(s, "hydro", " everywhere",
+                           "docs/md-vs-hydro.md, \"Beyond first-order Enskog\"");
   k.push_back({.path = "hydro.transport.local_g2",
                .type = ValueType::kBool,
                .description = "g2 at the local density (true) or held at its homogeneous value "

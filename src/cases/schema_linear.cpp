@@ -45,18 +45,8 @@ void add_linear_schema(Schema& s) {
                .default_toml = "\"prl2004\"",
                .choices = {"prl2004", "enskog"},
                .when = {linear}});
-  // The same keys as hydro.transport.*_scale (schema_hydro.cpp), on the factors of modes.hpp.
-  for (const char* coef : {"eta", "kappa"})
-    k.push_back({.path = fmt::format("linear.transport.{}_scale", coef),
-                 .type = ValueType::kFloat,
-                 .description = fmt::format(
-                     "multiplies the transport model's {} (1: the model's own; the md's "
-                     "effective values, docs/linear.md, \"The md's coefficients\")",
-                     coef),
-                 .default_toml = "1.0",
-                 .min = 0.0,
-                 .min_exclusive = true,
-                 .when = {linear}});
+  // The same keys as hydro's (schema_common.cpp), on the factors of modes.hpp.
+  add_transport_scale_keys(s, "linear", "", "docs/linear.md, \"The md's coefficients\"");
   k.push_back({.path = "linear.tau_end",
                .type = ValueType::kFloat,
                .description = "final dimensionless time tau",

@@ -65,6 +65,11 @@ void add_common_schema(Schema& s);
 void add_linear_schema(Schema& s);
 void add_hydro_schema(Schema& s);
 void add_md_schema(Schema& s);
+// <module>.transport.eta_scale and kappa_scale, of the same meaning in hydro and linear:
+// factors (> 0, default 1) on the transport model's eta and kappa. `scope` ends the
+// description's first clause (" everywhere" for hydro), `doc` says where the md's values are.
+void add_transport_scale_keys(Schema& s, const std::string& module, const std::string& scope,
+                              const std::string& doc);
 
 std::string type_name(ValueType t);
 
