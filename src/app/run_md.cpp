@@ -236,13 +236,12 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
     if (const auto kind = c.get_string("md.initial.kind"); kind == "temperature_mode")
       md::add_temperature_wave(disks, L, c.get_float("md.initial.amplitude"),
                                static_cast<int>(c.get_int("md.initial.mode_index")));
-    else if (kind == "heat_mode") {
-      const int l = static_cast<int>(c.get_int("md.initial.mode_index"));
-      const double a_n = c.get_float("md.initial.amplitude") * gas.isobaric_density_response();
-      const double k = 2.0 * std::numbers::pi * l / L;
-      md::add_heat_wave(disks, L, gas.sigma, c.get_float("md.initial.amplitude"), a_n,
-                        gas.thermal_diffusivity() * k * a_n, l);
-    } else if (kind != "lattice")
+    else if (kind == "heat_mode")
+      md::add_heat_wave(disks, L, gas.sigma, c.get_float("md.initial.amplitude"),
+                        c.get_float("md.initial.amplitude") * gas.isobaric_density_response(),
+                        gas.thermal_diffusivity(),
+                        static_cast<int>(c.get_int("md.initial.mode_index")));
+    else if (kind != "lattice")
       md::add_velocity_wave(
           disks, L, gas.T0, gas.mass,
           kind == "shear_mode" ? md::VelocityWave::kShear : md::VelocityWave::kLongitudinal,

@@ -688,7 +688,7 @@ double heat_wave_density_limit(std::size_t n, double box_side, double sigma) {
 }
 
 void add_heat_wave(std::vector<Disk>& disks, double box_side, double sigma, double amplitude,
-                   double density_amplitude, double flow_speed, int mode_index) {
+                   double density_amplitude, double thermal_diffusivity, int mode_index) {
   const double k = 2.0 * std::numbers::pi * mode_index / box_side;
   if (std::abs(density_amplitude) >= heat_wave_density_limit(disks.size(), box_side, sigma))
     throw std::invalid_argument(
@@ -696,6 +696,7 @@ void add_heat_wave(std::vector<Disk>& disks, double box_side, double sigma, doub
         "sigma; lower md.initial.amplitude");
   for (auto& d : disks) d.x += density_amplitude / k * std::sin(k * d.x);
   add_temperature_wave(disks, box_side, amplitude, mode_index);
+  const double flow_speed = thermal_diffusivity * k * density_amplitude;
   double p = 0;
   for (auto& d : disks) {
     d.ux -= flow_speed * std::sin(k * d.x);

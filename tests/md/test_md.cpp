@@ -265,9 +265,10 @@ TEST_CASE("md initial waves: the flow and temperature profiles asked for, no net
   CHECK(momentum(d) < 1e-10 * b.n);
   // add_heat_wave: the columns moved to x = X + (a_n/k) sin(k X) give 2/N sum cos(k x) =
   // -2 J1(a_n) = -0.1990 for a_n = 0.2 (Jacobi-Anger; the lattice leaves no noise to speak
-  // of), and the mode's flow u_x = -flow_speed sin(k x) (here 0.2 v_T, above the noise).
+  // of), and the mode's flow u_x = -D_T k a_n sin(k x) (D_T chosen here to make it 0.2 v_T,
+  // above the noise).
   d = base();
-  md::add_heat_wave(d, b.L, 1.0, 0.3, 0.2, 0.2 * vt, 3);
+  md::add_heat_wave(d, b.L, 1.0, 0.3, 0.2, 0.2 * vt / (k * 0.2), 3);
   double rho = 0, flow = 0;
   for (const auto& x : d) {
     rho += std::cos(k * x.x);
@@ -304,8 +305,8 @@ TEST_CASE("md elastic gas: the heat mode decays at the dense Enskog heat conduct
   const int seeds = 4;
   for (int seed = 1; seed <= seeds; ++seed) {
     auto disks = md::initial_disks(b.n, b.L, 1.0, 1.0, 1.0, static_cast<std::uint64_t>(seed));
-    const double a_n = A * b.gas.isobaric_density_response();
-    md::add_heat_wave(disks, b.L, 1.0, A, a_n, b.gas.thermal_diffusivity() * k * a_n, 2);
+    md::add_heat_wave(disks, b.L, 1.0, A, A * b.gas.isobaric_density_response(),
+                      b.gas.thermal_diffusivity(), 2);
     md::Engine e(b.L, 1.0, 1.0, el, std::move(disks));
     e.run(5 * b.n / 2);
     DecayFit fit;

@@ -213,14 +213,14 @@ void add_temperature_wave(std::vector<Disk>& disks, double box_side, double ampl
 // gas's heat mode (it decays at D_T k^2, D_T = kappa / (n c_p), without sound): the lattice
 // columns moved to x = X + (a_n / k) sin(k X), so n = n0 (1 - a_n cos(k x)) to first order,
 // a_n = amplitude x Gas::isobaric_density_response(), then add_temperature_wave, then the
-// mode's own flow u_x = -flow_speed sin(k x): the density wave's decay at D_T k^2 needs it by
-// continuity, flow_speed = D_T k a_n (without it the start is the heat mode minus that flow,
-// and the missing flow rings as a sound wave of D_T k / c times the heat mode's amplitude;
-// docs/md.md, "Heat conductivity from the heat mode"). The momentum the flow's sampling
-// leaves is removed. Throws if |a_n| >= heat_wave_density_limit (the compressed columns
-// would be closer than sigma).
+// mode's own flow u_x = -D_T k a_n sin(k x), D_T = thermal_diffusivity
+// (Gas::thermal_diffusivity): the density wave's decay at D_T k^2 needs it by continuity
+// (without it the start is the heat mode minus that flow, and the missing flow rings as a
+// sound wave of D_T k / c times the heat mode's amplitude; docs/md.md, "Heat conductivity
+// from the heat mode"). The momentum the flow's sampling leaves is removed. Throws if
+// |a_n| >= heat_wave_density_limit (the compressed columns would be closer than sigma).
 double heat_wave_density_limit(std::size_t n, double box_side, double sigma);  // 1 - sigma/spacing
 void add_heat_wave(std::vector<Disk>& disks, double box_side, double sigma, double amplitude,
-                   double density_amplitude, double flow_speed, int mode_index);
+                   double density_amplitude, double thermal_diffusivity, int mode_index);
 
 }  // namespace viscogas::md
