@@ -653,17 +653,24 @@ std::vector<Disk> initial_disks(std::size_t n, double box_side, double sigma, do
   return d;
 }
 
-void add_velocity_wave(std::vector<Disk>& disks, double box_side, double T0, double mass,
-                       VelocityWave wave, double amplitude, int mode_index) {
-  const double k = 2.0 * std::numbers::pi * mode_index / box_side;
-  const double a = amplitude * std::sqrt(2.0 * T0 / mass);
+namespace {
+// Adds speed sin(k x) to the velocity component `u` of every disk and removes the momentum
+// its sampling on the disks leaves (the flows of add_velocity_wave and add_heat_wave).
+void add_sine_flow(std::vector<Disk>& disks, double k, double speed, double Disk::*u) {
   double p = 0;
   for (auto& d : disks) {
-    double& u = wave == VelocityWave::kShear ? d.uy : d.ux;
-    u += a * std::sin(k * d.x);
-    p += u;
+    d.*u += speed * std::sin(k * d.x);
+    p += d.*u;
   }
-  for (auto& d : disks) (wave == VelocityWave::kShear ? d.uy : d.ux) -= p / disks.size();
+  for (auto& d : disks) d.*u -= p / disks.size();
+}
+}  // namespace
+
+void add_velocity_wave(std::vector<Disk>& disks, double box_side, double T0, double mass,
+                       VelocityWave wave, double amplitude, int mode_index) {
+  add_sine_flow(disks, 2.0 * std::numbers::pi * mode_index / box_side,
+                amplitude * std::sqrt(2.0 * T0 / mass),
+                wave == VelocityWave::kShear ? &Disk::uy : &Disk::ux);
 }
 
 void add_temperature_wave(std::vector<Disk>& disks, double box_side, double amplitude,
@@ -696,13 +703,7 @@ void add_heat_wave(std::vector<Disk>& disks, double box_side, double sigma, doub
         "sigma; lower md.initial.amplitude");
   for (auto& d : disks) d.x += density_amplitude / k * std::sin(k * d.x);
   add_temperature_wave(disks, box_side, amplitude, mode_index);
-  const double flow_speed = thermal_diffusivity * k * density_amplitude;
-  double p = 0;
-  for (auto& d : disks) {
-    d.ux -= flow_speed * std::sin(k * d.x);
-    p += d.ux;
-  }
-  for (auto& d : disks) d.ux -= p / disks.size();
+  add_sine_flow(disks, k, -thermal_diffusivity * k * density_amplitude, &Disk::ux);
 }
 
 }  // namespace viscogas::md
