@@ -46,6 +46,10 @@ add_test(NAME "cli: tools/md_transport.py's fits recover a heat mode under a sou
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_md_transport_fit.sh)
 set_tests_properties("cli: tools/md_transport.py's fits recover a heat mode under a sound wave and a line in ln(1/k)"
                      PROPERTIES LABELS cli)
+add_test(NAME "cli: tools/md_green_kubo.py's MSD and mode-coupling sum on synthetic data"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_md_green_kubo.sh)
+set_tests_properties("cli: tools/md_green_kubo.py's MSD and mode-coupling sum on synthetic data"
+                     PROPERTIES LABELS cli)
 add_test(NAME "cli: tools/sonine_disks.py gives eta0 and kappa0 at order 1 and rises with the order"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sonine_disks.sh)
 set_tests_properties("cli: tools/sonine_disks.py gives eta0 and kappa0 at order 1 and rises with the order"

@@ -78,7 +78,8 @@ struct RunnerState {
   std::vector<Row> rows;
   std::vector<SnapshotData> snapshots;
   double last_virial = 0, last_time = 0;
-  double wall_seconds = 0;  // the run's wall time up to this checkpoint, all its parts
+  double wall_seconds = 0;           // the run's wall time up to this checkpoint, all its parts
+  std::vector<double> heat_samples;  // G (x, y interleaved), if output.heat_moment_interval > 0
 };
 
 // The keys in which a resumed md run may differ from its checkpoint's case: it is then
@@ -116,6 +117,12 @@ void write_checkpoint(const io::OutputDir& od, const std::string& case_text,
       put_vec(o, s.x), put_vec(o, s.y), put_vec(o, s.vx), put_vec(o, s.vy);
       put_vec(o, s.nu), put_vec(o, s.wx), put_vec(o, s.wy), put_vec(o, s.theta);
     }
+    // Only with output.heat_moment_interval > 0 (a key that must match the checkpoint's case),
+    // so the format and every earlier checkpoint stay as they were.
+    if (e.heat.interval > 0) {
+      put(o, e.heat);
+      put_vec(o, r.heat_samples);
+    }
   });
 }
 
@@ -147,6 +154,10 @@ void read_checkpoint(const std::filesystem::path& file, const cases::CaseDocumen
     get(i, s.collisions), get(i, s.time);
     get_vec(i, s.x), get_vec(i, s.y), get_vec(i, s.vx), get_vec(i, s.vy);
     get_vec(i, s.nu), get_vec(i, s.wx), get_vec(i, s.wy), get_vec(i, s.theta);
+  }
+  if (c.get_float("output.heat_moment_interval") > 0) {
+    get(i, e.heat);
+    get_vec(i, r.heat_samples);
   }
   if (!i) throw cases::CaseError({{file.string(), "", "truncated checkpoint"}});
   if (r.rows.empty()) throw cases::CaseError({{file.string(), "", "checkpoint without a row"}});
@@ -209,6 +220,7 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
   const auto grid = c.get_int_array("output.fields_grid");
   const int gx = grid.empty() ? 0 : static_cast<int>(grid[0]);
   const int gy = grid.empty() ? 0 : static_cast<int>(grid[1]);
+  const double heat_interval = c.get_float("output.heat_moment_interval");
 
   RunnerState rs;
   std::unique_ptr<md::Engine> engine;
@@ -248,6 +260,7 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
           c.get_float("md.initial.amplitude"),
           static_cast<int>(c.get_int("md.initial.mode_index")));
     engine = std::make_unique<md::Engine>(L, gas.sigma, gas.mass, *model, std::move(disks));
+    if (heat_interval > 0) engine->enable_heat_moment(heat_interval);
   }
   auto& e = *engine;
   // Wall time: of the earlier parts (from the checkpoint) and of this one.
@@ -265,6 +278,10 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
     checkpoint_at = e.collisions_per_particle();
   };
   auto record = [&] {
+    if (heat_interval > 0) {
+      const auto g = e.take_heat_moment_samples();
+      rs.heat_samples.insert(rs.heat_samples.end(), g.begin(), g.end());
+    }
     const std::vector<md::Disk> disks = e.disks();  // id order, all at the current time
     Row row{};
     row.collisions = e.collisions_per_particle();
@@ -413,6 +430,8 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
   j["collisions_per_second_this_session"] = (st.collisions - coll0) / wall;
   e.synchronise();
   j["min_separation_over_sigma"] = e.min_separation();
+  if (heat_interval > 0)
+    j["heat_moment"] = {{"interval", heat_interval}, {"samples", rs.heat_samples.size() / 2}};
   if (c.get_bool("output.hdf5")) {
     {
       io::Hdf5File h5(od.partial("results.h5"));
@@ -451,6 +470,14 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
         h5.write("/series/rho_k", rho, rs.rows.size(), modes.size());
         h5.write("/series/w_par", wpar, rs.rows.size(), modes.size());
         h5.write("/series/w_perp", wperp, rs.rows.size(), modes.size());
+      }
+      if (heat_interval > 0) {
+        // Sample k at time t0 + k interval; t0 = 0 (the run's start: G = 0 there).
+        h5.create_group("/heat_moment");
+        h5.attribute("/heat_moment", "interval", heat_interval);
+        h5.attribute("/heat_moment", "t0", 0.0);
+        h5.attribute("/heat_moment", "area", area);
+        h5.write("/heat_moment/G", rs.heat_samples, rs.heat_samples.size() / 2, 2);
       }
       h5.create_group("/snapshots");
       for (std::size_t q = 0; q < rs.snapshots.size(); ++q) {

@@ -81,8 +81,24 @@ void add_md_schema(Schema& s) {
        .min = 1,
        .max = 4096,
        .when = {md}});
+  k.push_back(
+      {.path = "output.heat_moment_interval",
+       .type = ValueType::kFloat,
+       .description =
+           "physical time between samples of the energy's Helfand moment G (results.h5 "
+           "/heat_moment; Green-Kubo heat conductivity: tools/md_green_kubo.py); elastic gas "
+           "only; 0: not computed",
+       .default_toml = "0.0",
+       .min = 0.0,
+       .when = {md}});
   s.cross_checks.push_back(
       {.when = {md}, .check = [](const CaseDocument& c, std::vector<Diagnostic>& d) {
+         // G's collision jumps assume De_i = -De_j (engine.hpp, HeatMoment).
+         if (c.get_float("output.heat_moment_interval") > 0 &&
+             c.get_string("collision.model") != "elastic")
+           d.push_back(c.problem("output.heat_moment_interval",
+                                 "the heat moment needs collisions that conserve energy: "
+                                 "collision.model = \"elastic\""));
          const auto g = c.get_int_array("output.fields_grid");
          if (!g.empty() && g.size() != 2)
            d.push_back(

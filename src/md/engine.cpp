@@ -36,6 +36,7 @@ Engine::Engine(double box_side, double sigma, double mass, const physics::Collis
   time_before_ = st.time_before;
   energy_ref_ = st.energy_ref;
   stats_ = st.stats;
+  heat_ = st.heat;
   rebuild();
 }
 
@@ -52,8 +53,9 @@ void Engine::load(const std::vector<Disk>& disks, const std::vector<std::uint64_
 }
 
 EngineState Engine::state() const {
-  EngineState st{disks(), std::vector<std::uint64_t>(p_.size()), scale_, time_before_, energy_ref_,
-                 stats_};
+  EngineState st{
+      disks(), std::vector<std::uint64_t>(p_.size()), scale_, time_before_, energy_ref_, stats_,
+      heat_};
   for (std::size_t k = 0; k < p_.size(); ++k) st.counts[id_[k]] = p_[k].count;
   return st;
 }
@@ -153,6 +155,7 @@ void Engine::rebuild() {
   next_.assign(n, -1);
   for (int i = 0; i < n; ++i) cell_insert(i, cell_of(p_[i]));
   u2_ = scaled_energy_sum();
+  if (heat_.interval > 0) heat_moment_current();
   // Predict everything, then size the calendar by the mean time to the next event.
   std::vector<double> first(n);
   double sum = 0;
@@ -228,9 +231,12 @@ void Engine::cell_remove(int i, int c) {
 // Collisions of disk i (at xi, yi now) with the disks of the given cells earlier than
 // best.coll_time. At large N much of the cost is cache misses: the cells are all read
 // first and the disks in them all fetched before any is used, so that the misses overlap
-// (measured ~1.2x faster at N = 1e5 than reading cell by cell).
-void Engine::scan_cells(int i, const int* cells, int ncells, double xi, double yi, bool interior,
-                        Particle& best) const {
+// (measured ~1.2x faster at N = 1e5 than reading cell by cell). Inlined everywhere: with the
+// event loop in two instantiations (run_events) gcc otherwise calls an out-of-line copy from
+// the crossing path, 3% more instructions in the loop.
+[[gnu::always_inline]] inline void Engine::scan_cells(int i, const int* cells, int ncells,
+                                                      double xi, double yi, bool interior,
+                                                      Particle& best) const {
   // (Local pointers: the compiler cannot tell that the stores to `best` leave the vectors
   // alone, and would reload their addresses.)
   const std::int32_t* const head = head_.data();
@@ -386,6 +392,7 @@ void Engine::predict(int i) {
   schedule(i);
 }
 
+template <bool kHeatMoment>
 void Engine::collide(int i, int j) {
   auto& a = p_[i];
   auto& b = p_[j];
@@ -406,10 +413,68 @@ void Engine::collide(int i, int j) {
     b.uy += dv * ey;
     u2_ += a.ux * a.ux + a.uy * a.uy + b.ux * b.ux + b.uy * b.uy - before;
     stats_.virial += sigma_ * mass_ * dv * scale_;  // sigma x impulse on one disk (physical)
+    if constexpr (kHeatMoment) heat_moment_collision(a, b, rx, ry, dv, ex, ey);
   }
   ++a.count;
   ++b.count;
   ++stats_.collisions;
+}
+
+// --- the energy's Helfand moment (HeatMoment, engine.hpp) ---
+
+void Engine::enable_heat_moment(double interval) {
+  if (!(interval > 0)) throw std::invalid_argument("md: heat moment interval must be > 0");
+  heat_ = HeatMoment{interval, physical_time(), 0.0, 0.0, physical_time()};
+  heat_moment_current();
+}
+
+void Engine::heat_moment_current() {
+  double kx = 0, ky = 0;
+  for (const auto& a : p_) {
+    const double u2 = a.ux * a.ux + a.uy * a.uy;
+    kx += a.ux * u2;
+    ky += a.uy * u2;
+  }
+  const double c = 0.5 * mass_ * scale_ * scale_ * scale_;  // v e = (m/2) S^3 u u^2
+  heat_kx_ = c * kx;
+  heat_ky_ = c * ky;
+}
+
+void Engine::heat_moment_advance(double t) {
+  // G is linear between collisions: the samples before t from the current slope.
+  while (heat_.next <= t) {
+    const double dt = heat_.next - heat_.t;
+    heat_samples_.push_back(heat_.gx + heat_kx_ * dt);
+    heat_samples_.push_back(heat_.gy + heat_ky_ * dt);
+    heat_.next += heat_.interval;
+  }
+  heat_.gx += heat_kx_ * (t - heat_.t);
+  heat_.gy += heat_ky_ * (t - heat_.t);
+  heat_.t = t;
+}
+
+void Engine::heat_moment_collision(const Particle& a, const Particle& b, double rx, double ry,
+                                   double dv, double ex, double ey) {
+  heat_moment_advance(physical_time());
+  // The velocities before: the change was -dv e on a, +dv e on b.
+  const double ax = a.ux + dv * ex, ay = a.uy + dv * ey;
+  const double bx = b.ux - dv * ex, by = b.uy - dv * ey;
+  const double a2 = ax * ax + ay * ay, b2 = bx * bx + by * by;
+  const double a2n = a.ux * a.ux + a.uy * a.uy, b2n = b.ux * b.ux + b.uy * b.uy;
+  const double c2 = 0.5 * mass_ * scale_ * scale_, c3 = c2 * scale_;  // e = (m/2) S^2 u^2
+  heat_kx_ += c3 * (a.ux * a2n + b.ux * b2n - ax * a2 - bx * b2);
+  heat_ky_ += c3 * (a.uy * a2n + b.uy * b2n - ay * a2 - by * b2);
+  // The jump: r_a De_a + r_b De_b = (r_b - r_a) De_b, as De_a = -De_b.
+  const double de_b = c2 * (b2n - b2);
+  heat_.gx += rx * de_b;
+  heat_.gy += ry * de_b;
+}
+
+std::vector<double> Engine::take_heat_moment_samples() {
+  if (heat_.interval > 0) heat_moment_advance(physical_time());  // exact: no collision since
+  std::vector<double> out;
+  out.swap(heat_samples_);
+  return out;
 }
 
 // The step (dx, dy) to the cell that disk a enters next: through the wall it reaches first,
@@ -529,6 +594,11 @@ RunStop Engine::run(std::uint64_t collisions, double t_max) {
   // (saturated: "no collision limit", the largest count, must not wrap around)
   const std::uint64_t target =
       collisions > UINT64_MAX - stats_.collisions ? UINT64_MAX : stats_.collisions + collisions;
+  return heat_.interval > 0 ? run_events<true>(target, t_max) : run_events<false>(target, t_max);
+}
+
+template <bool kHeatMoment>
+RunStop Engine::run_events(std::uint64_t target, double t_max) {
   const double threshold = 0.5 * energy_ref_ * p_.size();  // u2_ below it: rescale
   const bool timed = t_max < INFINITY;                     // (spares a division per event when not)
   while (stats_.collisions < target) {
@@ -556,7 +626,7 @@ RunStop Engine::run(std::uint64_t collisions, double t_max) {
         predict(i);
         continue;
       }
-      collide(i, j);
+      collide<kHeatMoment>(i, j);
       if (next >= 0) prefetch_event(next);
       predict_pair(i, j);
       if (u2_ < threshold) rescale();

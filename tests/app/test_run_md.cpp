@@ -81,6 +81,50 @@ TEST_CASE("md run resumed from a checkpoint reproduces the uninterrupted run exa
   fs::remove_all(b);
 }
 
+TEST_CASE("md heat moment: one sample per interval from t = 0, resumed runs repeat it exactly",
+          "[md]") {
+  const fs::path a = fs::temp_directory_path() / "viscogas-test-md-heat-a";
+  const fs::path b = fs::temp_directory_path() / "viscogas-test-md-heat-b";
+  fs::remove_all(a);
+  fs::remove_all(b);
+  const std::vector<std::string> set = {"gas.N=1000", "md.end.value=100.0",
+                                        "md.checkpoint_interval=40.0", "md.series_interval=5.0",
+                                        "output.heat_moment_interval=0.5"};
+  const auto c = cases::load_case("md-elastic", set);
+  app::run_case(c, {a, false, true, "test"});
+  fs::copy(a, b);
+  fs::remove(b / "results.h5");
+  fs::remove(b / "summary.json");
+  app::RunOptions resume{{}, false, true, "test"};
+  resume.resume_dir = b;
+  app::run_case(c, resume);  // from the checkpoint at C = 80
+  const auto ga = read_dataset(a / "results.h5", "/heat_moment/G");
+  const auto gb = read_dataset(b / "results.h5", "/heat_moment/G");
+  const auto t = read_series(a / "results.h5", "time");
+  // Samples at 0, 0.5, ... up to the end (x and y of each).
+  REQUIRE(ga.size() == 2 * (static_cast<std::size_t>(std::floor(t.back() / 0.5)) + 1));
+  CHECK(ga[0] == 0.0);
+  CHECK(ga[1] == 0.0);
+  REQUIRE(ga.size() == gb.size());
+  std::size_t same = 0;
+  for (std::size_t i = 0; i < ga.size(); ++i) same += ga[i] == gb[i];
+  CHECK(same == ga.size());
+  std::ifstream ia(a / "summary.json");
+  CHECK(nlohmann::json::parse(ia)["heat_moment"]["samples"] == ga.size() / 2);
+  // Not asked for: not computed, no group.
+  fs::remove_all(a);
+  app::run_case(cases::load_case("md-elastic", {"gas.N=1000", "md.end.value=10.0"}),
+                {a, false, true, "test"});
+  const hid_t f = H5Fopen((a / "results.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  CHECK(H5Lexists(f, "/heat_moment", H5P_DEFAULT) == 0);
+  H5Fclose(f);
+  // Only for collisions that conserve energy.
+  CHECK_THROWS_WITH(cases::load_case("md-constant-eps", {"output.heat_moment_interval=0.5"}),
+                    Catch::Contains("collision.model = \"elastic\""));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 TEST_CASE("md run extended by --resume with a later end repeats the longer run exactly", "[md]") {
   const fs::path a = fs::temp_directory_path() / "viscogas-test-md-extend-a";
   const fs::path b = fs::temp_directory_path() / "viscogas-test-md-extend-b";

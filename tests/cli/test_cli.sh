@@ -133,6 +133,14 @@ also "(the ln(1/k) fit needs at least two seeds at each wavenumber)"
 expect 1 "did not start from a shear or heat wave" -- /usr/bin/python3 "$tools/md_transport.py" "$tmp/m"
 expect 1 "holds a run of the hydro module, not md" -- /usr/bin/python3 "$tools/md_transport.py" "$tmp/h8"
 expect 2 "md.initial.amplitude: " -- "$bin" check md-shear-wave --set md.initial.amplitude=1.5
+# Green-Kubo: the heat moment of an elastic run, the tool's table, and the refusals.
+expect 0 "" -- "$bin" run md-elastic --quiet --set gas.N=1000 --set md.end.value=2000 --set output.heat_moment_interval=0.25 --out "$tmp/gk"
+expect 0 "the md's tail over mode coupling's" -- /usr/bin/python3 "$tools/md_green_kubo.py" "$tmp/gk" --blocks 4 --json "$tmp/gk.json"
+also "with the converged Sonine factor 1.5448"
+[ -s "$tmp/gk.json" ] || { echo "FAIL: md_green_kubo.py wrote no JSON"; fail=1; }
+expect 1 "has no /heat_moment" -- /usr/bin/python3 "$tools/md_green_kubo.py" "$tmp/sw"
+expect 2 "the heat moment needs collisions that conserve energy" -- "$bin" check md-quick --set output.heat_moment_interval=0.5
+
 expect 2 "--set md.initial.amplitude=0.1: md.initial.amplitude: this key applies only when" -- "$bin" check md-quick --set md.initial.amplitude=0.1
 # A wave in the md against hydro of the same gas (md-sound-wave, hd-sound-wave; 2000 disks).
 expect 0 "" -- "$bin" run md-sound-wave --quiet --set gas.N=2000 --set md.end.value=30 --out "$tmp/sw1"

@@ -328,3 +328,110 @@ TEST_CASE("md elastic gas: the heat mode decays at the dense Enskog heat conduct
   CHECK_THAT(mean, WithinRel(enskog, 0.25));
   CHECK(mean > 1.6 / g2);
 }
+
+TEST_CASE("md heat moment: G is sum x_i e_i's change for a cluster that never meets the walls",
+          "[md]") {
+  // 196 disks on a 14 x 14 lattice 1.3 sigma apart in the middle of a box 200 sigma wide, with
+  // speeds below 0.75: the cluster expands and collides but stays far from the edges, so the
+  // positions need no unwrapping and the Helfand moment of the energy, which the engine keeps
+  // from the currents and the collisions' jumps, must equal sum_i x_i e_i (t) - the same at 0.
+  const double L = 200.0;
+  std::vector<md::Disk> disks;
+  std::uint64_t r = 12345;
+  auto uniform = [&r] {  // (a fixed LCG: the test's own numbers, the same on every library)
+    r = r * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(r >> 11) * 0x1.0p-53 - 0.5;
+  };
+  for (int i = 0; i < 14; ++i)
+    for (int j = 0; j < 14; ++j)
+      disks.push_back({91.55 + 1.3 * i, 91.55 + 1.3 * j, uniform(), uniform(), 0.0});
+  const physics::ElasticModel el;
+  md::Engine e(L, 1.0, 1.0, el, disks);
+  auto moment = [&](double& gx, double& gy, double& scale) {
+    e.synchronise();
+    gx = gy = scale = 0;
+    for (const auto& d : e.disks()) {
+      const double en = 0.5 * (d.ux * d.ux + d.uy * d.uy);  // S = 1: elastic, no rescaling
+      gx += d.x * en;
+      gy += d.y * en;
+      scale += std::abs(d.x * en) + std::abs(d.y * en);
+    }
+  };
+  double gx0, gy0, scale0;
+  moment(gx0, gy0, scale0);
+  e.enable_heat_moment(0.5);
+  std::vector<double> samples;
+  double worst = 0, xmin = L, xmax = 0;
+  for (int k = 1; k <= 80; ++k) {
+    e.run(UINT64_MAX, 0.5 * k);
+    const auto s = e.take_heat_moment_samples();
+    samples.insert(samples.end(), s.begin(), s.end());
+    REQUIRE(samples.size() == 2u * (k + 1));  // G = 0 at t = 0, then one each 0.5
+    double gx, gy, scale;
+    moment(gx, gy, scale);
+    worst = std::max(
+        worst, (std::abs(samples[2 * k] - (gx - gx0)) + std::abs(samples[2 * k + 1] - (gy - gy0))) /
+                   scale);
+    for (const auto& d : e.disks())
+      xmin = std::min({xmin, d.x, d.y}), xmax = std::max({xmax, d.x, d.y});
+  }
+  INFO("collisions " << e.stats().collisions << ", cluster within [" << xmin << ", " << xmax
+                     << "]");
+  REQUIRE(xmin > 5.0);  // never near a wall: no wrapping
+  REQUIRE(xmax < L - 5.0);
+  CHECK(e.stats().collisions > 300);
+  CHECK(samples[0] == 0.0);
+  CHECK(samples[1] == 0.0);
+  CHECK(worst < 1e-12);
+}
+
+TEST_CASE("md elastic gas: Green-Kubo heat conductivity from the heat moment against Enskog",
+          "[md]") {
+  // N = 2000, phi = 0.2, after 50 collisions per particle of melting: G sampled every 0.05
+  // over 6 000 collisions per particle. Helfand: kappa_H(tau) = <dG_x^2 + dG_y^2> / (4 A T^2 tau)
+  // (engine.hpp, HeatMoment; tools/md_green_kubo.py). Two checks (docs/md.md, "Green-Kubo"):
+  //  - tau -> 0: only the collisions' jumps, whose rate gives Enskog's collisional part
+  //    (4/pi) phi^2 g2 kappa0 = 0.07261 kappa0 exactly under molecular chaos (Gass, J. Chem.
+  //    Phys. 54, 1898 (1971); a Monte Carlo over Maxwellian collisions gave 0.07269). From the
+  //    lags 1, 2, 3 (quadratic through them); asserted within 3%.
+  //  - the running integral between 10 and 20 mean free times (the MSD's slope there):
+  //    ~1.61 kappa0 over 64 000 collisions per particle (docs/md.md), 1.04 x Enskog with the
+  //    converged Sonine factor (1.5448); asserted within 15% of that (statistical error ~4%
+  //    here), and above 1.6 x the paper's kappa0/g2 (0.70).
+  const Box b(2000);
+  const physics::ElasticModel el;
+  auto e = b.engine(el, 7);
+  e.run(50 * b.n / 2);
+  const double dt = 0.05;
+  e.enable_heat_moment(dt);
+  e.run(6000 * b.n / 2);
+  const auto g = e.take_heat_moment_samples();
+  const std::size_t m = g.size() / 2;
+  REQUIRE(m > 80000);
+  const double area = b.L * b.L, T = e.energy_per_particle(),
+               kappa0 = 2.0 / std::sqrt(std::numbers::pi);
+  auto msd = [&](std::size_t lag) {  // <dG_x^2 + dG_y^2> / 2 over all origins
+    double s = 0;
+    for (std::size_t i = 0; i + lag < m; ++i) {
+      const double dx = g[2 * (i + lag)] - g[2 * i], dy = g[2 * (i + lag) + 1] - g[2 * i + 1];
+      s += dx * dx + dy * dy;
+    }
+    return 0.5 * s / static_cast<double>(m - lag);
+  };
+  auto kappa_h = [&](std::size_t lag) { return msd(lag) / (2 * area * T * T * lag * dt) / kappa0; };
+  const double k1 = kappa_h(1), k2 = kappa_h(2), k3 = kappa_h(3);
+  const double at_zero = 3 * k1 - 3 * k2 + k3;  // the quadratic through the three, at 0
+  const double g2 = b.gas.g2(), phi = 0.2;
+  INFO("kappa_H at 0: " << at_zero << " (lags 1-3: " << k1 << " " << k2 << " " << k3 << ")");
+  CHECK_THAT(at_zero, WithinRel(4 / std::numbers::pi * phi * phi * g2, 0.03));
+  const double t_mf = 1.0 / b.gas.collision_frequency(T);
+  const auto l1 = static_cast<std::size_t>(std::lround(10 * t_mf / dt));
+  const auto l2 = static_cast<std::size_t>(std::lround(20 * t_mf / dt));
+  const double running =
+      (msd(l2) - msd(l1)) / (2 * area * T * T * static_cast<double>(l2 - l1) * dt) / kappa0;
+  const double sonine =
+      1.5448;  // Enskog with Boltzmann's converged Sonine factor (md_transport.py)
+  INFO("running integral over 10-20 mean free times: " << running << " kappa0");
+  CHECK_THAT(running, WithinRel(sonine, 0.15));
+  CHECK(running > 1.6 / g2);
+}

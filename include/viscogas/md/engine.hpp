@@ -54,6 +54,20 @@ struct MdStats {
   double virial = 0.0;  // sum over collisions of sigma x impulse (physical), for P
 };
 
+// The energy's Helfand moment G(t) = integral over [t0, t] of the energy current
+//     J_E = sum_i v_i e_i + sum over collisions of delta(t - t_c) (r_i - r_j) De_i,
+// e_i = m v_i^2 / 2, De_i the energy disk i gains at the collision (De_j = -De_i: elastic
+// gas only). Physical units. With the total momentum zero J_E is the heat current, and
+// Helfand's form of the Green-Kubo relation gives the heat conductivity (docs/md.md,
+// "Green-Kubo"): kappa(tau) = <|G(t + tau) - G(t)|^2> / (4 A T^2 tau) in 2D, A the box area.
+// Sum v_i e_i changes only at collisions, so G is exact: linear in t between them.
+struct HeatMoment {
+  double interval = 0.0;      // physical time between samples of G; 0: G is not computed
+  double next = 0.0;          // physical time of the next sample
+  double gx = 0.0, gy = 0.0;  // G at physical time t
+  double t = 0.0;
+};
+
 // Everything that determines the future of a run right after Engine::resync(): a
 // checkpoint. Restoring it and continuing reproduces the uninterrupted run exactly. Disks
 // and counts are in id order.
@@ -62,6 +76,7 @@ struct EngineState {
   std::vector<std::uint64_t> counts;
   double scale = 1.0, time_before = 0.0, energy_ref = 1.0;
   MdStats stats;
+  HeatMoment heat;  // heat.interval = 0: not computed
 };
 
 enum class RunStop {
@@ -102,6 +117,13 @@ class Engine {
   double collisions_per_particle() const {
     return 2.0 * static_cast<double>(stats_.collisions) / size();
   }
+  // From now on the energy's Helfand moment G (HeatMoment) is sampled every `interval` of
+  // physical time, the first sample (G = 0) now. Only for energy-conserving collisions (the
+  // caller checks the model). Off, it costs nothing (run() picks an event loop without it).
+  void enable_heat_moment(double interval);
+  // The samples of G since the last call, up to the current time (x, y interleaved): the
+  // k-th sample since enable_heat_moment at its time + k interval.
+  std::vector<double> take_heat_moment_samples();
   // Smallest pair distance / sigma over all pairs (cell lists; call after synchronise()).
   double min_separation() const;
   double box_side() const { return L_; }
@@ -137,7 +159,18 @@ class Engine {
   void wall_distances(const Particle& a, double& rx, double& ry) const;
   double crossing_time(const Particle& a) const;
   void advance(Particle& a) const;
+  // The event loop and the collision rule, with or without the heat moment's bookkeeping
+  // (HeatMoment): two instantiations, so that a run without it pays nothing for it.
+  template <bool kHeatMoment>
+  RunStop run_events(std::uint64_t target, double t_max);
+  template <bool kHeatMoment>
   void collide(int i, int j);
+  // G's bookkeeping at a collision of a and b (velocities already changed by dv along e;
+  // (rx, ry) from a to b).
+  void heat_moment_collision(const Particle& a, const Particle& b, double rx, double ry, double dv,
+                             double ex, double ey);
+  void heat_moment_advance(double t);  // G to physical time t, with the samples up to t
+  void heat_moment_current();          // heat_kx_, heat_ky_ = sum v_i e_i from the velocities
   void cross_cell(int i, int& dx, int& dy);
   void rescale();
   void prefetch_event(int i) const;
@@ -186,6 +219,9 @@ class Engine {
   double energy_ref_;  // initial scaled energy: the scaled energy stays within ~[0.2, 1] of it
   double u2_ = 0.0;    // sum of u^2, updated at each collision, recomputed at each rebuild
   MdStats stats_;
+  HeatMoment heat_;
+  double heat_kx_ = 0.0, heat_ky_ = 0.0;  // sum_i v_i e_i (physical), if heat_.interval > 0
+  std::vector<double> heat_samples_;      // not yet taken
 };
 
 // Initial state of physics.md section 7: a square lattice filling the box (melted by the
