@@ -86,6 +86,10 @@ target_include_directories(viscogas_app PRIVATE ${CMAKE_BINARY_DIR}/generated)
 add_executable(viscogas src/cli/main.cpp)
 target_link_libraries(viscogas PRIVATE viscogas_app CLI11::CLI11)
 
+# A research driver (tools/experiments/md_density_waves.cpp; docs/md.md, "Green-Kubo").
+add_executable(md_density_waves tools/experiments/md_density_waves.cpp)
+target_link_libraries(md_density_waves PRIVATE viscogas_md)
+
 # --- tests ---------------------------------------------------------------------------------
 enable_testing()
 add_subdirectory(tests)

@@ -38,6 +38,17 @@ void check_same_series(const fs::path& a, const fs::path& b) {
       CHECK((x[i] == y[i] || (std::isnan(x[i]) && std::isnan(y[i]))));
   }
 }
+// Runs case c into a, then the same run again in b rewound to its last checkpoint (a copy of
+// a without its outputs) and resumed from there.
+void run_and_resume(const cases::CaseDocument& c, const fs::path& a, const fs::path& b) {
+  app::run_case(c, {a, false, true, "test"});
+  fs::copy(a, b);
+  fs::remove(b / "results.h5");
+  fs::remove(b / "summary.json");
+  app::RunOptions resume{{}, false, true, "test"};
+  resume.resume_dir = b;
+  app::run_case(c, resume);
+}
 }  // namespace
 
 TEST_CASE("md run resumed from a checkpoint reproduces the uninterrupted run exactly", "[md]") {
@@ -49,14 +60,7 @@ TEST_CASE("md run resumed from a checkpoint reproduces the uninterrupted run exa
                                         "md.checkpoint_interval=200.0",
                                         "output.snapshots=[0.0, 250.0]"};
   const auto c = cases::load_case("md-quick", set);
-  app::run_case(c, {a, false, true, "test"});
-  // b: the same run, then rewound to its checkpoint at C = 200 and resumed from there.
-  fs::copy(a, b);
-  fs::remove(b / "results.h5");
-  fs::remove(b / "summary.json");
-  app::RunOptions resume{{}, false, true, "test"};
-  resume.resume_dir = b;
-  app::run_case(c, resume);
+  run_and_resume(c, a, b);  // b resumed from its checkpoint at C = 200
   check_same_series(a, b);
   std::ifstream ia(a / "summary.json"), ib(b / "summary.json");
   const auto ja = nlohmann::json::parse(ia), jb = nlohmann::json::parse(ib);
@@ -76,7 +80,9 @@ TEST_CASE("md run resumed from a checkpoint reproduces the uninterrupted run exa
   const auto other = cases::load_case(
       "md-quick", {"gas.N=1000", "seed=2", "md.end.value=300.0", "md.checkpoint_interval=200.0",
                    "output.snapshots=[0.0, 250.0]"});
-  CHECK_THROWS_WITH(app::run_case(other, resume), Catch::Contains("(seed differs)"));
+  app::RunOptions resume_b{{}, false, true, "test"};
+  resume_b.resume_dir = b;
+  CHECK_THROWS_WITH(app::run_case(other, resume_b), Catch::Contains("(seed differs)"));
   fs::remove_all(a);
   fs::remove_all(b);
 }
@@ -91,13 +97,7 @@ TEST_CASE("md heat moment: one sample per interval from t = 0, resumed runs repe
                                         "md.checkpoint_interval=40.0", "md.series_interval=5.0",
                                         "output.heat_moment_interval=0.5"};
   const auto c = cases::load_case("md-elastic", set);
-  app::run_case(c, {a, false, true, "test"});
-  fs::copy(a, b);
-  fs::remove(b / "results.h5");
-  fs::remove(b / "summary.json");
-  app::RunOptions resume{{}, false, true, "test"};
-  resume.resume_dir = b;
-  app::run_case(c, resume);  // from the checkpoint at C = 80
+  run_and_resume(c, a, b);  // b resumed from its checkpoint at C = 80
   const auto ga = read_dataset(a / "results.h5", "/heat_moment/G");
   const auto gb = read_dataset(b / "results.h5", "/heat_moment/G");
   const auto t = read_series(a / "results.h5", "time");

@@ -140,6 +140,13 @@ also "with the converged Sonine factor 1.5448"
 [ -s "$tmp/gk.json" ] || { echo "FAIL: md_green_kubo.py wrote no JSON"; fail=1; }
 expect 1 "has no /heat_moment" -- /usr/bin/python3 "$tools/md_green_kubo.py" "$tmp/sw"
 expect 2 "the heat moment needs collisions that conserve energy" -- "$bin" check md-quick --set output.heat_moment_interval=0.5
+# The research driver tools/experiments/md_density_waves.cpp: usage, and rows of the sizes asked for.
+dw="$(dirname "$bin")/md_density_waves"
+expect 2 "usage: md_density_waves equilibrium" -- "$dw"
+expect 0 "" -- "$dw" temperature_wave 400 0.2 0.3 0 10 0.5 1 "$tmp/tw.bin"
+expect 0 "" -- "$dw" equilibrium 400 0.2 10 0.5 1 "$tmp/eq.bin"
+[ "$(stat -c %s "$tmp/tw.bin")" = $((8 * (4 + 21))) ] || { echo "FAIL: temperature_wave wrote $(stat -c %s "$tmp/tw.bin") bytes"; fail=1; }
+[ "$(stat -c %s "$tmp/eq.bin")" = $((8 * (4 + 21 * 8))) ] || { echo "FAIL: equilibrium wrote $(stat -c %s "$tmp/eq.bin") bytes"; fail=1; }
 
 expect 2 "--set md.initial.amplitude=0.1: md.initial.amplitude: this key applies only when" -- "$bin" check md-quick --set md.initial.amplitude=0.1
 # A wave in the md against hydro of the same gas (md-sound-wave, hd-sound-wave; 2000 disks).

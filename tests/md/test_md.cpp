@@ -429,8 +429,8 @@ TEST_CASE("md elastic gas: Green-Kubo heat conductivity from the heat moment aga
   const auto l2 = static_cast<std::size_t>(std::lround(20 * t_mf / dt));
   const double running =
       (msd(l2) - msd(l1)) / (2 * area * T * T * static_cast<double>(l2 - l1) * dt) / kappa0;
-  const double sonine =
-      1.5448;  // Enskog with Boltzmann's converged Sonine factor (md_transport.py)
+  // Enskog with Boltzmann's converged Sonine factor (tools/md_transport.py, theory()).
+  const double sonine = 1.5448;
   INFO("running integral over 10-20 mean free times: " << running << " kappa0");
   CHECK_THAT(running, WithinRel(sonine, 0.15));
   CHECK(running > 1.6 / g2);
