@@ -67,15 +67,8 @@ int main(int argc, char** argv) {
   if (melt_c > 0) melt.run(static_cast<std::uint64_t>(melt_c * n / 2));
   melt.resync();
   auto st = melt.state();
-  if (tw) {  // T (1 + A cos k x): velocities scaled, the momentum that leaves removed
-    const double A = std::atof(argv[4]);
-    double px = 0, py = 0;
-    for (auto& d : st.disks) {
-      const double f = std::sqrt(1 + A * std::cos(k1 * d.x));
-      d.ux *= f, d.uy *= f, px += d.ux, py += d.uy;
-    }
-    for (auto& d : st.disks) d.ux -= px / n, d.uy -= py / n;
-  }
+  // T (1 + A cos k x): md.initial.kind = "temperature_mode"'s wave, on this state (elastic: S = 1).
+  if (tw) md::add_temperature_wave(st.disks, L, std::atof(argv[4]), 1);
   md::Engine e(L, 1.0, 1.0, elastic, st);
   std::vector<double> out = {static_cast<double>(n), gas.phi, L, dt};
   const auto rows =
