@@ -36,20 +36,20 @@ at the gas's phi (Henderson's g2):
 and the slope of the 2D long-time tail: in two dimensions the Green-Kubo integrals grow as
 ln(1/k) (Alder & Wainwright, Phys. Rev. A 1, 18 (1970); mode coupling: Ernst, Hauge & van
 Leeuwen, Phys. Rev. A 4, 2055 (1971)), so a wave of wavenumber k measures
-    d eta / d ln(1/k)   = (T / (16 pi)) [1/nu + 1/(2 Gamma)]   (two shear modes, two sounds),
+    d eta / d ln(1/k)   = (T / (16 pi)) [1/nu + 1/(4 Gamma)]    (two shear modes, two sounds),
     d kappa / d ln(1/k) = T c_p / (4 pi m (D_T + nu))           (a shear mode and the heat mode)
                           + c^2 / (16 pi Gamma)                  (two sounds: their energy flux),
 nu = eta/(m n), D_T = kappa/(n c_p), Gamma = [(eta + eta_b)/(m n) + (c_p - 1) D_T] / 2 the
 sound damping (c_v = 1 per disk), c the adiabatic sound speed, from the Sonine-corrected
 Enskog values (eta_b: hydro's enskog bulk viscosity). A pair of sound modes counts half as
-much in a wave as in the Green-Kubo integral: in a wave of wavenumber k the pair's phases
-drift apart at c k cos(theta), which cuts it off below q ~ sqrt(c k / Gamma) instead of q ~ k.
-kappa's sound term has that half; eta's still has the Green-Kubo weight (halved, 0.061 would
-become 0.055 eta0 at phi = 0.2, inside the md's +- 0.012; the numbers derived from it were
-not redone).
+much in a wave as in the Green-Kubo integral (there eta's is 1/(2 Gamma)): in a wave of
+wavenumber k the pair's phases drift apart at c k cos(theta), which cuts it off below
+q ~ sqrt(c k / Gamma) instead of q ~ k. eta_wave_tail and kappa_wave_tail sum the pairs over
+a periodic box's own wavevectors at the wave's k instead; for runs at several k the tool
+compares the md's rise with theirs.
 docs/md.md, "Why the md is above Enskog", derives both and compares (the twenty-third
 session added the sound pair's energy flux to kappa's tail: until then it was left out as
-oscillating).
+oscillating; the twenty-fourth halved eta's sound pair, as kappa's, and added eta_wave_tail).
 """
 import argparse
 import json
@@ -113,17 +113,30 @@ def theory(phi):
     # the modes' rates (units sigma = m = T = 1): what mode coupling's sums need
     out["nu"], out["thermal_diffusivity"] = nu, d_t
     out["sound_damping"] = gamma  # Gamma: a sound wave decays as exp(-Gamma k^2 t)
-    # d(coefficient)/d ln(1/k) of a wave, in units of eta0 or kappa0 (the docstring)
-    # (eta's sound pair is taken at its Green-Kubo weight 1/(2 Gamma); a wave's dephasing would
-    # halve it too, 0.061 -> 0.055 eta0 at phi = 0.2: docs/md.md, "Why the md is above Enskog")
-    out["eta_tail_slope"] = (1.0 / nu + 0.5 / gamma) / (16.0 * math.pi) / eta0
+    # d(coefficient)/d ln(1/k) of a wave, in units of eta0 or kappa0 (the docstring); the sound
+    # pairs at half their Green-Kubo weight (dephased in a wave)
+    out["eta_tail_slope_shear"] = 1.0 / (16.0 * math.pi * nu) / eta0
+    out["eta_tail_slope_sound"] = 1.0 / (64.0 * math.pi * gamma) / eta0
+    out["eta_tail_slope"] = out["eta_tail_slope_shear"] + out["eta_tail_slope_sound"]
     out["kappa_tail_slope_heat_shear"] = cp / (4.0 * math.pi * (d_t + nu)) / kappa0
     out["kappa_tail_slope_sound"] = c2 / (16.0 * math.pi * gamma) / kappa0
     out["kappa_tail_slope"] = out["kappa_tail_slope_heat_shear"] + out["kappa_tail_slope_sound"]
     return out
 
 
-def kappa_wave_tail(phi, L, l, q_max=0.6, split=False):
+def box_pairs(L, l, q_max):
+    """The pairs of a periodic box's wavevectors q, p = k - q that couple to the wave k = 2 pi l / L
+    along x, both shorter than q_max (and not zero): (q_x, p_x, q^2, p^2, q_y p_y)."""
+    k = 2.0 * math.pi * l / L
+    i = np.arange(-int(q_max * L / (2.0 * math.pi)) - 2, int(q_max * L / (2.0 * math.pi)) + 3)
+    qx, qy = [v.ravel() * 2.0 * math.pi / L for v in np.meshgrid(i, i)]
+    px, py = k - qx, -qy
+    q2, p2 = qx**2 + qy**2, px**2 + py**2
+    ok = (q2 > 0) & (p2 > 0) & (q2 < q_max**2) & (p2 < q_max**2)
+    return qx[ok], px[ok], q2[ok], p2[ok], (qy * py)[ok]
+
+
+def kappa_wave_tail(phi, L, l, q_max=0.6, split=False, dephase=True):
     """Mode coupling's part of the kappa a heat wave of index l measures in a periodic box of side
     L (units sigma = m = T = 1), in kappa0: the sum over the box's wavevectors q (|q|, |k - q| <
     q_max: a cutoff whose value only adds a constant) of the two slow pairs of the heat current,
@@ -132,23 +145,52 @@ def kappa_wave_tail(phi, L, l, q_max=0.6, split=False):
                                                  w = ((qhat_x - phat_x)/2)^2, G = Gamma (q^2 + p^2),
     over L^2. At k -> 0 it is the time integral of md_green_kubo's box tail; at finite k the sound
     pair's phases drift apart at c (|q| - |p|), which halves its slope in ln(1/k). split: the
-    two pairs' parts separately (heat-shear, sound)."""
+    two pairs' parts separately (heat-shear, sound). dephase=False: the sounds keep their phases
+    (the Green-Kubo weight at every k: a check of the couplings)."""
     th = theory(phi)
     cp, c2, kappa0 = heat_capacity_p(phi), sound_speed(phi) ** 2, 2.0 / math.sqrt(math.pi)
     nu, d_t, gamma = th["nu"], th["thermal_diffusivity"], th["sound_damping"]
-    k = 2.0 * math.pi * l / L
-    i = np.arange(-int(q_max * L / (2.0 * math.pi)) - 2, int(q_max * L / (2.0 * math.pi)) + 3)
-    qx, qy = [v.ravel() * 2.0 * math.pi / L for v in np.meshgrid(i, i)]
-    px, py = k - qx, -qy
-    q2, p2 = qx**2 + qy**2, px**2 + py**2
-    ok = (q2 > 0) & (p2 > 0) & (q2 < q_max**2) & (p2 < q_max**2)
-    qx, px, q2, p2 = qx[ok], px[ok], q2[ok], p2[ok]
+    qx, px, q2, p2, _ = box_pairs(L, l, q_max)
     heat_shear = cp * np.sum((1.0 - px**2 / p2) / (d_t * q2 + nu * p2))
     w = (0.5 * (qx / np.sqrt(q2) - px / np.sqrt(p2))) ** 2
     g = gamma * (q2 + p2)
-    sound = c2 * np.sum(w * g / (g * g + c2 * (np.sqrt(q2) - np.sqrt(p2)) ** 2))
+    d2 = c2 * (np.sqrt(q2) - np.sqrt(p2)) ** 2 if dephase else 0.0
+    sound = c2 * np.sum(w * g / (g * g + d2))
     parts = (heat_shear / (L * L) / kappa0, sound / (L * L) / kappa0)
     return parts if split else sum(parts)
+
+
+def eta_wave_tail(phi, L, l, q_max=0.6, split=False, dephase=True):
+    """Mode coupling's part of the eta a shear wave u_y(x) of index l measures in a periodic box
+    of side L (units sigma = m = T = 1), in eta0: the stress rho u_x u_y of two modes at q and
+    p = k - q, their velocity correlations <u_i u_j> = (T / (rho V)) P_ij paired both ways,
+    summed over the box's wavevectors (|q|, |p| < q_max) over L^2:
+      two shear modes (P = 1 - qhat qhat):  [P_xx(q) P_yy(p) + P_xy(q) P_xy(p)] / (nu (q^2 + p^2)),
+      two sounds (P = qhat qhat):           [P_xx(q) P_yy(p) + P_xy(q) P_xy(p)] G / (2 (G^2 + D^2)),
+                                            G = Gamma (q^2 + p^2), D = c (|q| - |p|)
+    (of a standing sound's cos(c q t) cos(c p t) the difference frequency D; the sum frequency
+    c (|q| + |p|) averages out). At k -> 0 the angular average of the couplings is 1/4 and this is
+    the Green-Kubo integral's tail (T / (32 pi t)) [1/nu + 1/(2 Gamma)] up to t ~ 1 / (nu k^2); at
+    finite k the sounds dephase, and the sound pair's slope in ln(1/k) is half of that. split: the
+    two pairs' parts separately (shear, sound). dephase=False: D = 0 (the Green-Kubo weight at
+    every k: a check of the couplings)."""
+    th = theory(phi)
+    c2, eta0 = sound_speed(phi) ** 2, 0.5 / math.sqrt(math.pi)
+    nu, gamma = th["nu"], th["sound_damping"]
+    qx, px, q2, p2, qy_py = box_pairs(L, l, q_max)
+    # P_xx(q) P_yy(p) + P_xy(q) P_xy(p) times q^2 p^2: transverse q_y^2 p_x^2 + q_x q_y p_x p_y,
+    # longitudinal q_x^2 p_y^2 + the same cross term
+    cross = qx * px * qy_py
+    qy2, py2 = q2 - qx**2, p2 - px**2
+    shear = np.sum((qy2 * px**2 + cross) / (q2 * p2) / (nu * (q2 + p2)))
+    g = gamma * (q2 + p2)
+    d2 = c2 * (np.sqrt(q2) - np.sqrt(p2)) ** 2 if dephase else 0.0
+    sound = np.sum((qx**2 * py2 + cross) / (q2 * p2) * 0.5 * g / (g * g + d2))
+    parts = (shear / (L * L) / eta0, sound / (L * L) / eta0)
+    return parts if split else sum(parts)
+
+
+WAVE_TAIL = {"eta": eta_wave_tail, "kappa": kappa_wave_tail}
 
 
 def measure(run_dir):
@@ -272,10 +314,10 @@ def main():
         v = np.array([r["ratio"] for r in groups[k]])
         err = float(v.std(ddof=1) / math.sqrt(len(v))) if len(v) > 1 else None
         g = {"k": k, "runs": len(v), "mean": float(v.mean()), "standard_error": err}
-        if coef == "kappa":  # mode coupling in these runs' boxes (the mean over the runs)
-            boxes = [(r["box_side_sigma"], r["mode_index"]) for r in groups[k]]
-            tail_of = {b: kappa_wave_tail(phi, *b) for b in set(boxes)}
-            g["mode_coupling"] = float(np.mean([tail_of[b] for b in boxes]))
+        # mode coupling in these runs' boxes (the mean over the runs)
+        boxes = [(r["box_side_sigma"], r["mode_index"]) for r in groups[k]]
+        tail_of = {b: WAVE_TAIL[coef](phi, *b) for b in set(boxes)}
+        g["mode_coupling"] = float(np.mean([tail_of[b] for b in boxes]))
         by_k.append(g)
     for g in by_k:
         m, err = g["mean"], g["standard_error"]
@@ -292,7 +334,9 @@ def main():
         print(f"  {at}md/Enskog = {g['mean'] / enskog:.3f}, md/paper = {g['mean'] * g2:.3f}, "
               f"md/Sonine-converged = {g['mean'] / sonine:.3f}")
     parts = (f" (heat and shear modes {th['kappa_tail_slope_heat_shear']:.4f}, two sounds "
-             f"{th['kappa_tail_slope_sound']:.4f})" if coef == "kappa" else "")
+             f"{th['kappa_tail_slope_sound']:.4f})" if coef == "kappa" else
+             f" (two shear modes {th['eta_tail_slope_shear']:.4f}, two sounds "
+             f"{th['eta_tail_slope_sound']:.4f})")
     print(f"the 2D long-time tail: d({coef}/{coef}0)/d ln(1/k) = {tail:.4f}{parts}, "
           f"{100 * tail / sonine:.1f}% of it per factor e in k (mode coupling)")
     fit = tail_fit(by_k, tail, sonine) if len(by_k) > 1 else None
@@ -303,11 +347,13 @@ def main():
               f"value at the wavelength {fit['crossover_wavelength']:.3g} sigma")
     elif len(by_k) > 1:
         print("(the ln(1/k) fit needs at least two seeds at each wavenumber)")
-    if coef == "kappa" and len(by_k) > 1:
-        # Mode coupling's kappa(k) in the runs' own boxes (kappa_wave_tail), relative to the
-        # shortest wave's: what the md's rise should be if the tail were only mode coupling's.
+    if len(by_k) > 1:
+        # Mode coupling's coefficient at each k in the runs' own boxes (eta_wave_tail,
+        # kappa_wave_tail), relative to the shortest wave's: what the md's rise should be if the
+        # tail were only mode coupling's.
         ref = by_k[0]
-        print(f"mode coupling in the runs' boxes (heat-shear and sound pairs, kappa_wave_tail), "
+        pairs = "heat-shear and sound pairs" if coef == "kappa" else "shear and sound pairs"
+        print(f"mode coupling in the runs' boxes ({pairs}, {coef}_wave_tail), "
               f"against the md, both from k = {ref['k']:.4f}:")
         for g in by_k[1:]:
             d_mc = g["mode_coupling"] - ref["mode_coupling"]

@@ -5,9 +5,11 @@
 # lambda within 1%; a straight line through ln |a| misses it by more than 3% for some phase
 # (by up to 11.5% here, 6% in the md), so the data do test the sound term. Then the
 # ln(1/k) fit of the means at several wavenumbers (tail_fit), on an exact line. Last, mode
-# coupling's kappa(k) summed over a periodic box (kappa_wave_tail): in a large box its slope in
-# ln(1/k) is the closed form of theory() (heat-shear pairs plus half the sound pairs' Green-Kubo
-# weight: the sound pairs' phases drift apart in a wave).
+# coupling's kappa(k) and eta(k) summed over a periodic box (kappa_wave_tail, eta_wave_tail): in
+# a large box their slopes in ln(1/k) are the closed forms of theory() (heat-shear or shear-shear
+# pairs plus half the sound pairs' Green-Kubo weight: the sound pairs' phases drift apart in a
+# wave). At k -> 0 the sums' angular couplings are the Green-Kubo ones: checked with the sound
+# pairs' dephasing off, where their slope must be the full Green-Kubo weight.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 /usr/bin/python3 - "$root/tools" <<'PY'
@@ -46,5 +48,19 @@ for l1, l2 in ((2, 8), (4, 16)):
     print(f"kappa_wave_tail, L = 3000, l = {l1}..{l2}: slope {slope:.4f}, closed form "
           f"{th['kappa_tail_slope']:.4f} (heat-shear alone {th['kappa_tail_slope_heat_shear']:.4f})")
     assert abs(slope / th["kappa_tail_slope"] - 1) < 0.05, slope
+from md_transport import eta_wave_tail
+for l1, l2 in ((4, 16), (8, 32)):  # (2, 8): the box's discreteness at q ~ k still shows (-10%)
+    slope = (eta_wave_tail(0.2, 3000.0, l1) - eta_wave_tail(0.2, 3000.0, l2)) / math.log(l2 / l1)
+    print(f"eta_wave_tail, L = 3000, l = {l1}..{l2}: slope {slope:.4f}, closed form "
+          f"{th['eta_tail_slope']:.4f} (shear pair {th['eta_tail_slope_shear']:.4f})")
+    assert abs(slope / th["eta_tail_slope"] - 1) < 0.05, slope
+# Without the dephasing the sound pairs count in full, their Green-Kubo weights (twice theory()'s
+# wave slopes): a check of the sums' angular couplings and normalisation.
+for name, tail in (("eta", eta_wave_tail), ("kappa", kappa_wave_tail)):
+    d = [tail(0.2, 3000.0, l, split=True, dephase=False)[1] for l in (8, 32)]
+    slope = (d[0] - d[1]) / math.log(4)
+    full = 2 * th[name + "_tail_slope_sound"]
+    print(f"{name}'s sound pair without dephasing: slope {slope:.5f}, Green-Kubo weight {full:.5f}")
+    assert abs(slope / full - 1) < 0.05, slope
 print("ok")
 PY
