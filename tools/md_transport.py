@@ -46,7 +46,9 @@ much in a wave as in the Green-Kubo integral (there eta's is 1/(2 Gamma)): in a 
 wavenumber k the pair's phases drift apart at c k cos(theta), which cuts it off below
 q ~ sqrt(c k / Gamma) instead of q ~ k. eta_wave_tail and kappa_wave_tail sum the pairs over
 a periodic box's own wavevectors at the wave's k instead; for runs at several k the tool
-compares the md's rise with theirs.
+compares the md's rise with theirs, and for a mode index run in two boxes the rise between the
+boxes (same_index_pairs: there the pairs' sums near q ~ k cancel, the ln(1/k) and the sounds'
+dephasing are left).
 docs/md.md, "Why the md is above Enskog", derives both and compares (the twenty-third
 session added the sound pair's energy flux to kappa's tail: until then it was left out as
 oscillating; the twenty-fourth halved eta's sound pair, as kappa's, and added eta_wave_tail).
@@ -370,14 +372,55 @@ def main():
             fit["mode_coupling_chi2"] = chi2
             print(f"  the md less mode coupling, one constant for all k: chi^2 = {chi2:.2f} for "
                   f"{len(by_k) - 1}")
+    same_l = same_index_pairs(results, coef, phi)
+    if same_l:
+        # At one mode index in two boxes the shear and heat-shear pairs' sums near q ~ k have the
+        # same shape (all their rates scale as 1/L^2) and cancel from the difference: what is
+        # left is the ln(1/k) between the boxes, and the sound pair (its dephasing at c k does
+        # not scale so). docs/md.md, "Where that leaves kappa's tail".
+        print("the same mode index in two boxes (md rise against mode coupling's, dephased and "
+              "not):")
+        for d in same_l:
+            err = "" if d["standard_error"] is None else f" +- {d['standard_error']:.4f}"
+            print(f"  l = {d['mode_index']}, L = {d['box_side_sigma'][0]:.1f} -> "
+                  f"{d['box_side_sigma'][1]:.1f} sigma (k = {d['k'][0]:.4f} -> {d['k'][1]:.4f}): "
+                  f"md {d['md']:+.4f}{err}, mode coupling {d['mode_coupling']:+.4f}, "
+                  f"not dephased {d['mode_coupling_not_dephased']:+.4f}")
     single = by_k[0] if len(by_k) == 1 else {"mean": None, "standard_error": None}
     if args.json:
         pathlib.Path(args.json).write_text(json.dumps(
             {"coefficient": coef, "runs": results, "mean": single["mean"],
              "standard_error": single["standard_error"], "by_k": by_k, "tail_fit": fit,
              "phi": phi, "g2": g2, "enskog": enskog, "prl2004": 1.0 / g2,
-             "enskog_sonine": sonine, "tail_slope": tail}, indent=2) + "\n")
+             "enskog_sonine": sonine, "tail_slope": tail, "same_index_pairs": same_l},
+            indent=2) + "\n")
         print(f"wrote {args.json}")
+
+
+def same_index_pairs(results, coef, phi):
+    """For each mode index run in several boxes: the md's rise from each box to the next larger
+    one (the difference of the seeds' means, its standard error when both have two seeds or
+    more) beside mode coupling's (WAVE_TAIL), with and without the sounds' dephasing."""
+    boxes = {}
+    for r in results:
+        boxes.setdefault(r["mode_index"], {}).setdefault(r["box_side_sigma"], []).append(r)
+    out = []
+    for l in sorted(boxes):
+        sides = sorted(boxes[l])
+        for a, b in zip(sides, sides[1:]):
+            va = np.array([r["ratio"] for r in boxes[l][a]])
+            vb = np.array([r["ratio"] for r in boxes[l][b]])
+            err = (math.hypot(va.std(ddof=1) / math.sqrt(len(va)), vb.std(ddof=1) / math.sqrt(len(vb)))
+                   if len(va) > 1 and len(vb) > 1 else None)
+            tail = WAVE_TAIL[coef]
+            out.append({"mode_index": l, "box_side_sigma": [a, b],
+                        "k": [2.0 * math.pi * l / a, 2.0 * math.pi * l / b],
+                        "runs": [len(va), len(vb)], "md": float(vb.mean() - va.mean()),
+                        "standard_error": err,
+                        "mode_coupling": float(tail(phi, b, l) - tail(phi, a, l)),
+                        "mode_coupling_not_dephased":
+                            float(tail(phi, b, l, dephase=False) - tail(phi, a, l, dephase=False))})
+    return out
 
 
 def tail_fit(by_k, tail, sonine):

@@ -9,7 +9,8 @@
 # a large box their slopes in ln(1/k) are the closed forms of theory() (heat-shear or shear-shear
 # pairs plus half the sound pairs' Green-Kubo weight: the sound pairs' phases drift apart in a
 # wave). At k -> 0 the sums' angular couplings are the Green-Kubo ones: checked with the sound
-# pairs' dephasing off, where their slope must be the full Green-Kubo weight.
+# pairs' dephasing off, where their slope must be the full Green-Kubo weight. Last, the md's rise
+# at one mode index between two boxes beside mode coupling's (same_index_pairs).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 /usr/bin/python3 - "$root/tools" <<'PY'
@@ -62,5 +63,17 @@ for name, tail in (("eta", eta_wave_tail), ("kappa", kappa_wave_tail)):
     full = 2 * th[name + "_tail_slope_sound"]
     print(f"{name}'s sound pair without dephasing: slope {slope:.5f}, Green-Kubo weight {full:.5f}")
     assert abs(slope / full - 1) < 0.05, slope
+# same_index_pairs: one mode index in two boxes gives the md's rise (means' difference, its
+# standard error) beside mode coupling's; indices in one box only give nothing.
+from md_transport import same_index_pairs
+runs = [{"mode_index": 1, "box_side_sigma": L, "ratio": v}
+        for L, vs in ((198.0, (1.50, 1.54)), (396.0, (1.60, 1.62, 1.64))) for v in vs]
+runs.append({"mode_index": 3, "box_side_sigma": 198.0, "ratio": 1.5})
+(d,) = same_index_pairs(runs, "kappa", 0.2)
+assert d["mode_index"] == 1 and d["runs"] == [2, 3], d
+assert abs(d["md"] - 0.10) < 1e-12, d
+assert abs(d["standard_error"] - math.hypot(0.02, 0.02 / math.sqrt(3))) < 1e-12, d
+assert abs(d["mode_coupling"] - (kappa_wave_tail(0.2, 396.0, 1) - kappa_wave_tail(0.2, 198.0, 1))) < 1e-12
+assert d["mode_coupling_not_dephased"] > d["mode_coupling"] > 0, d
 print("ok")
 PY
