@@ -314,7 +314,7 @@ def main():
     by_k = []
     for k in sorted(groups, reverse=True):
         v = np.array([r["ratio"] for r in groups[k]])
-        err = float(v.std(ddof=1) / math.sqrt(len(v))) if len(v) > 1 else None
+        err = standard_error(v)
         g = {"k": k, "runs": len(v), "mean": float(v.mean()), "standard_error": err}
         # mode coupling in these runs' boxes (the mean over the runs)
         boxes = [(r["box_side_sigma"], r["mode_index"]) for r in groups[k]]
@@ -397,6 +397,11 @@ def main():
         print(f"wrote {args.json}")
 
 
+def standard_error(v):
+    """The standard error of the mean of the values v (None for fewer than two)."""
+    return float(v.std(ddof=1) / math.sqrt(len(v))) if len(v) > 1 else None
+
+
 def same_index_pairs(results, coef, phi):
     """For each mode index run in several boxes: the md's rise from each box to the next larger
     one (the difference of the seeds' means, its standard error when both have two seeds or
@@ -410,8 +415,8 @@ def same_index_pairs(results, coef, phi):
         for a, b in zip(sides, sides[1:]):
             va = np.array([r["ratio"] for r in boxes[l][a]])
             vb = np.array([r["ratio"] for r in boxes[l][b]])
-            err = (math.hypot(va.std(ddof=1) / math.sqrt(len(va)), vb.std(ddof=1) / math.sqrt(len(vb)))
-                   if len(va) > 1 and len(vb) > 1 else None)
+            ea, eb = standard_error(va), standard_error(vb)
+            err = math.hypot(ea, eb) if ea is not None and eb is not None else None
             tail = WAVE_TAIL[coef]
             out.append({"mode_index": l, "box_side_sigma": [a, b],
                         "k": [2.0 * math.pi * l / a, 2.0 * math.pi * l / b],
