@@ -138,6 +138,15 @@ def box_pairs(L, l, q_max):
     return qx[ok], px[ok], q2[ok], p2[ok], (qy * py)[ok]
 
 
+def sound_pair_memory(phi, q2, p2, dephase):
+    """The time integral of two sound modes at q and p kept in phase, exp(-G t) cos(D t):
+    G / (G^2 + D^2), G = Gamma (q^2 + p^2) their joint damping, D = c (|q| - |p|) the drift of
+    their phases (D = 0 with dephase=False: the Green-Kubo weight). Units sigma = m = T = 1."""
+    g = theory(phi)["sound_damping"] * (q2 + p2)
+    d2 = sound_speed(phi) ** 2 * (np.sqrt(q2) - np.sqrt(p2)) ** 2 if dephase else 0.0
+    return g / (g * g + d2)
+
+
 def kappa_wave_tail(phi, L, l, q_max=0.6, split=False, dephase=True):
     """Mode coupling's part of the kappa a heat wave of index l measures in a periodic box of side
     L (units sigma = m = T = 1), in kappa0: the sum over the box's wavevectors q (|q|, |k - q| <
@@ -151,13 +160,11 @@ def kappa_wave_tail(phi, L, l, q_max=0.6, split=False, dephase=True):
     (the Green-Kubo weight at every k: a check of the couplings)."""
     th = theory(phi)
     cp, c2, kappa0 = heat_capacity_p(phi), sound_speed(phi) ** 2, 2.0 / math.sqrt(math.pi)
-    nu, d_t, gamma = th["nu"], th["thermal_diffusivity"], th["sound_damping"]
+    nu, d_t = th["nu"], th["thermal_diffusivity"]
     qx, px, q2, p2, _ = box_pairs(L, l, q_max)
     heat_shear = cp * np.sum((1.0 - px**2 / p2) / (d_t * q2 + nu * p2))
     w = (0.5 * (qx / np.sqrt(q2) - px / np.sqrt(p2))) ** 2
-    g = gamma * (q2 + p2)
-    d2 = c2 * (np.sqrt(q2) - np.sqrt(p2)) ** 2 if dephase else 0.0
-    sound = c2 * np.sum(w * g / (g * g + d2))
+    sound = c2 * np.sum(w * sound_pair_memory(phi, q2, p2, dephase))
     parts = (heat_shear / (L * L) / kappa0, sound / (L * L) / kappa0)
     return parts if split else sum(parts)
 
@@ -176,18 +183,15 @@ def eta_wave_tail(phi, L, l, q_max=0.6, split=False, dephase=True):
     finite k the sounds dephase, and the sound pair's slope in ln(1/k) is half of that. split: the
     two pairs' parts separately (shear, sound). dephase=False: D = 0 (the Green-Kubo weight at
     every k: a check of the couplings)."""
-    th = theory(phi)
-    c2, eta0 = sound_speed(phi) ** 2, 0.5 / math.sqrt(math.pi)
-    nu, gamma = th["nu"], th["sound_damping"]
+    nu, eta0 = theory(phi)["nu"], 0.5 / math.sqrt(math.pi)
     qx, px, q2, p2, qy_py = box_pairs(L, l, q_max)
     # P_xx(q) P_yy(p) + P_xy(q) P_xy(p) times q^2 p^2: transverse q_y^2 p_x^2 + q_x q_y p_x p_y,
     # longitudinal q_x^2 p_y^2 + the same cross term
     cross = qx * px * qy_py
     qy2, py2 = q2 - qx**2, p2 - px**2
     shear = np.sum((qy2 * px**2 + cross) / (q2 * p2) / (nu * (q2 + p2)))
-    g = gamma * (q2 + p2)
-    d2 = c2 * (np.sqrt(q2) - np.sqrt(p2)) ** 2 if dephase else 0.0
-    sound = np.sum((qx**2 * py2 + cross) / (q2 * p2) * 0.5 * g / (g * g + d2))
+    sound = np.sum((qx**2 * py2 + cross) / (q2 * p2)
+                   * 0.5 * sound_pair_memory(phi, q2, p2, dephase))
     parts = (shear / (L * L) / eta0, sound / (L * L) / eta0)
     return parts if split else sum(parts)
 
@@ -410,6 +414,7 @@ def same_index_pairs(results, coef, phi):
     for r in results:
         boxes.setdefault(r["mode_index"], {}).setdefault(r["box_side_sigma"], []).append(r)
     out = []
+    tail = WAVE_TAIL[coef]
     for l in sorted(boxes):
         sides = sorted(boxes[l])
         for a, b in zip(sides, sides[1:]):
@@ -417,7 +422,6 @@ def same_index_pairs(results, coef, phi):
             vb = np.array([r["ratio"] for r in boxes[l][b]])
             ea, eb = standard_error(va), standard_error(vb)
             err = math.hypot(ea, eb) if ea is not None and eb is not None else None
-            tail = WAVE_TAIL[coef]
             out.append({"mode_index": l, "box_side_sigma": [a, b],
                         "k": [2.0 * math.pi * l / a, 2.0 * math.pi * l / b],
                         "runs": [len(va), len(vb)], "md": float(vb.mean() - va.mean()),
