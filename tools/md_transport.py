@@ -48,7 +48,9 @@ q ~ sqrt(c k / Gamma) instead of q ~ k. eta_wave_tail and kappa_wave_tail sum th
 a periodic box's own wavevectors at the wave's k instead; for runs at several k the tool
 compares the md's rise with theirs, and for a mode index run in two boxes the rise between the
 boxes (same_index_pairs: there the pairs' sums near q ~ k cancel, the ln(1/k) and the sounds'
-dephasing are left).
+dephasing are left). Those sums are Markov (each pair's memory integrated as if the wave stood
+still); heat_wave_in_time follows kappa's pairs in time instead, for comparison with the md's
+heat density (tools/experiments/fit_density_waves.py heat_density).
 docs/md.md, "Why the md is above Enskog", derives both and compares (the twenty-third
 session added the sound pair's energy flux to kappa's tail: until then it was left out as
 oscillating; the twenty-fourth halved eta's sound pair, as kappa's, and added eta_wave_tail).
@@ -147,26 +149,81 @@ def sound_pair_memory(phi, q2, p2, dephase):
     return g / (g * g + d2)
 
 
+def kappa_memory_terms(phi, L, l, q_max=0.6, dephase=True):
+    """The heat current's pair memory in a periodic box of side L for the wave k = 2 pi l / L,
+    as exponentials: M(t) = Re sum_j w_j exp(-g_j t) / L^2 (units sigma = m = T = 1; M in units
+    of kappa per time), over box_pairs' q, p = k - q. Returns (w, g) of the heat-shear pairs,
+    then (w, g) of the sound pairs:
+      heat mode at q, shear mode at p:  w = c_p (1 - p_x^2/p^2),  g = D_T q^2 + nu p^2,
+      sound along q, sound against p:   w = c^2 ((qhat_x - phat_x)/2)^2,
+                                        g = Gamma (q^2 + p^2) - i c (|q| - |p|)
+    (the sounds' phases drift apart at c (|q| - |p|); dephase=False drops that drift)."""
+    th = theory(phi)
+    cp, c = heat_capacity_p(phi), sound_speed(phi)
+    qx, px, q2, p2, _ = box_pairs(L, l, q_max)
+    w_hs = cp * (1.0 - px**2 / p2)
+    g_hs = th["thermal_diffusivity"] * q2 + th["nu"] * p2
+    w_s = c * c * (0.5 * (qx / np.sqrt(q2) - px / np.sqrt(p2))) ** 2
+    drift = c * (np.sqrt(q2) - np.sqrt(p2)) if dephase else 0.0
+    g_s = th["sound_damping"] * (q2 + p2) - 1j * drift
+    return (w_hs, g_hs), (w_s, np.asarray(g_s, complex))
+
+
 def kappa_wave_tail(phi, L, l, q_max=0.6, split=False, dephase=True):
     """Mode coupling's part of the kappa a heat wave of index l measures in a periodic box of side
-    L (units sigma = m = T = 1), in kappa0: the sum over the box's wavevectors q (|q|, |k - q| <
-    q_max: a cutoff whose value only adds a constant) of the two slow pairs of the heat current,
+    L (units sigma = m = T = 1), in kappa0: the time integral of kappa_memory_terms' memory (|q|,
+    |k - q| < q_max: a cutoff whose value only adds a constant), the two slow pairs of the heat
+    current,
       heat mode at q, shear mode at p = k - q:  c_p (1 - p_x^2/p^2) / (D_T q^2 + nu p^2),
       sound along q, sound against p:           c^2 w G / (G^2 + c^2 (|q| - |p|)^2),
                                                  w = ((qhat_x - phat_x)/2)^2, G = Gamma (q^2 + p^2),
     over L^2. At k -> 0 it is the time integral of md_green_kubo's box tail; at finite k the sound
     pair's phases drift apart at c (|q| - |p|), which halves its slope in ln(1/k). split: the
     two pairs' parts separately (heat-shear, sound). dephase=False: the sounds keep their phases
-    (the Green-Kubo weight at every k: a check of the couplings)."""
-    th = theory(phi)
-    cp, c2, kappa0 = heat_capacity_p(phi), sound_speed(phi) ** 2, 2.0 / math.sqrt(math.pi)
-    nu, d_t = th["nu"], th["thermal_diffusivity"]
-    qx, px, q2, p2, _ = box_pairs(L, l, q_max)
-    heat_shear = cp * np.sum((1.0 - px**2 / p2) / (d_t * q2 + nu * p2))
-    w = (0.5 * (qx / np.sqrt(q2) - px / np.sqrt(p2))) ** 2
-    sound = c2 * np.sum(w * sound_pair_memory(phi, q2, p2, dephase))
-    parts = (heat_shear / (L * L) / kappa0, sound / (L * L) / kappa0)
+    (the Green-Kubo weight at every k: a check of the couplings). This is the Markov limit, the
+    memory integrated as if the wave did not decay meanwhile; heat_wave_in_time follows it in
+    time."""
+    kappa0 = 2.0 / math.sqrt(math.pi)
+    (w_hs, g_hs), (w_s, g_s) = kappa_memory_terms(phi, L, l, q_max, dephase)
+    parts = (np.sum(w_hs / g_hs) / (L * L) / kappa0, np.sum((w_s / g_s).real) / (L * L) / kappa0)
     return parts if split else sum(parts)
+
+
+def heat_wave_in_time(phi, L, l, kappa_b, t_end, dt, q_max=0.6, step=0.05):
+    """Mode coupling's heat wave in time: the heat density's correlation C(t) (C(0) = 1) of the
+    wave k = 2 pi l / L in a periodic box of side L, from
+        C'(t) = -(k^2 / (n c_p)) [kappa_b C(t) + int_0^t M(t - s) C(s) ds],
+    M kappa_memory_terms' pair memory, kappa_b (in kappa0) the rest of kappa, taken as
+    instantaneous. Not Markov: a pair whose memory lasts as long as the wave itself is counted
+    as it builds up and while the wave decays. Each pair's convolution y_j = int exp(-g_j (t -
+    s)) C(s) ds obeys y_j' = C - g_j y_j; all are stepped together by classical Runge-Kutta,
+    `step` at most (0.05: the fastest pair, |g| ~ 1.3 at q_max = 0.6, is resolved). Returns C at
+    t = 0, dt, 2 dt, ..., t_end (units sigma = m = T = 1)."""
+    n, cp = 4.0 * phi / math.pi, heat_capacity_p(phi)
+    k = 2.0 * math.pi * l / L
+    (w_hs, g_hs), (w_s, g_s) = kappa_memory_terms(phi, L, l, q_max)
+    w = np.concatenate([w_hs, w_s]).astype(complex) / (L * L)
+    g = np.concatenate([g_hs, g_s]).astype(complex)
+    a = k * k / (n * cp)
+    kb = kappa_b * 2.0 / math.sqrt(math.pi)
+
+    def rate(c, y):
+        return -a * (kb * c + np.sum(w * y).real), c - g * y
+
+    sub = max(1, math.ceil(dt / step - 1e-9))
+    h = dt / sub
+    c, y = 1.0, np.zeros_like(w)
+    out = [c]
+    for _ in range(int(round(t_end / dt))):
+        for _ in range(sub):
+            k1 = rate(c, y)
+            k2 = rate(c + 0.5 * h * k1[0], y + 0.5 * h * k1[1])
+            k3 = rate(c + 0.5 * h * k2[0], y + 0.5 * h * k2[1])
+            k4 = rate(c + h * k3[0], y + h * k3[1])
+            c += h / 6.0 * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0])
+            y = y + h / 6.0 * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1])
+        out.append(c)
+    return np.array(out)
 
 
 def eta_wave_tail(phi, L, l, q_max=0.6, split=False, dephase=True):

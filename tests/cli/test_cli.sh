@@ -147,6 +147,14 @@ expect 0 "" -- "$dw" temperature_wave 400 0.2 0.3 0 10 0.5 1 "$tmp/tw.bin"
 expect 0 "" -- "$dw" equilibrium 400 0.2 10 0.5 1 "$tmp/eq.bin"
 [ "$(stat -c %s "$tmp/tw.bin")" = $((8 * (4 + 21))) ] || { echo "FAIL: temperature_wave wrote $(stat -c %s "$tmp/tw.bin") bytes"; fail=1; }
 [ "$(stat -c %s "$tmp/eq.bin")" = $((8 * (4 + 21 * 8))) ] || { echo "FAIL: equilibrium wrote $(stat -c %s "$tmp/eq.bin") bytes"; fail=1; }
+# heat_density: the header has T too, a row rho_k and e_k; its rho_k are equilibrium's (the same run).
+expect 0 "" -- "$dw" heat_density 400 0.2 10 0.5 1 "$tmp/hd.bin"
+[ "$(stat -c %s "$tmp/hd.bin")" = $((8 * (5 + 21 * 16))) ] || { echo "FAIL: heat_density wrote $(stat -c %s "$tmp/hd.bin") bytes"; fail=1; }
+expect 0 "same rho_k: True" -- /usr/bin/python3 -c "import numpy as np; e = np.fromfile('$tmp/eq.bin')[4:].reshape(-1, 2, 4); h = np.fromfile('$tmp/hd.bin')[5:].reshape(-1, 2, 8); print('same rho_k:', bool((e == h[:, :, :4]).all()))"
+expect 0 "kappa/kappa0 from C_q, one exponential" -- /usr/bin/python3 "$tools/experiments/fit_density_waves.py" heat_density "$tmp/hd.bin" --from 0.5 --to 5
+# F(k, t) reads both kinds of file; the same run gives the same value twice.
+expect 0 "" -- /usr/bin/python3 "$tools/experiments/fit_density_waves.py" equilibrium "$tmp/eq.bin" "$tmp/hd.bin" --from 0.5 --to 5
+grep -qE "^l = 1, k = [0-9.]+: kappa/kappa0 per file \[([0-9.]+), \1\]" "$tmp/out" || { echo "FAIL: F(k, t) of one run from both files differs"; cat "$tmp/out"; fail=1; }
 # self_diffusion: lags 0.5, 1, 1.5, 2 (MAXLAG 2), then 8 pieces of sums and counts; the fit reads it.
 expect 0 "" -- "$dw" self_diffusion 400 0.2 20 0.5 2 1 "$tmp/sd.bin"
 [ "$(stat -c %s "$tmp/sd.bin")" = $((8 * (4 + 1 + 4 + 8 * 2 * 4))) ] || { echo "FAIL: self_diffusion wrote $(stat -c %s "$tmp/sd.bin") bytes"; fail=1; }

@@ -9,8 +9,11 @@
 # a large box their slopes in ln(1/k) are the closed forms of theory() (heat-shear or shear-shear
 # pairs plus half the sound pairs' Green-Kubo weight: the sound pairs' phases drift apart in a
 # wave). At k -> 0 the sums' angular couplings are the Green-Kubo ones: checked with the sound
-# pairs' dephasing off, where their slope must be the full Green-Kubo weight. Last, the md's rise
-# at one mode index between two boxes beside mode coupling's (same_index_pairs).
+# pairs' dephasing off, where their slope must be the full Green-Kubo weight. Then the md's rise
+# at one mode index between two boxes beside mode coupling's (same_index_pairs). Last, the heat
+# wave followed in time with the pairs' memory (heat_wave_in_time): without pairs it is one
+# exponential, and with them its time integral is 1 / (k^2 kappa / (n c_p)) with kappa the
+# Markov value kappa_b + kappa_wave_tail (the memory equation's Laplace transform at z = 0).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 /usr/bin/python3 - "$root/tools" <<'PY'
@@ -75,5 +78,17 @@ assert abs(d["md"] - 0.10) < 1e-12, d
 assert abs(d["standard_error"] - math.hypot(0.02, 0.02 / math.sqrt(3))) < 1e-12, d
 assert abs(d["mode_coupling"] - (kappa_wave_tail(0.2, 396.0, 1) - kappa_wave_tail(0.2, 198.0, 1))) < 1e-12
 assert d["mode_coupling_not_dephased"] > d["mode_coupling"] > 0, d
+from md_transport import heat_capacity_p, heat_wave_in_time
+n, cp, kappa0 = 0.8 / math.pi, heat_capacity_p(0.2), 2 / math.sqrt(math.pi)
+for L, l in ((99.08, 1), (99.08, 2)):  # at l = 2 some pairs outlive the wave
+    a = (2 * math.pi * l / L) ** 2 / (n * cp)
+    c = heat_wave_in_time(0.2, L, l, 1.45, 100.0, 0.5, q_max=0.05)  # no pair this short
+    assert np.abs(c - np.exp(-a * 1.45 * kappa0 * 0.5 * np.arange(len(c)))).max() < 1e-12
+    c = heat_wave_in_time(0.2, L, l, 1.45, 2000.0 / l**2, 0.25)
+    integral = 0.25 * (c.sum() - 0.5 * (c[0] + c[-1]))
+    markov = 1.45 + kappa_wave_tail(0.2, L, l)
+    print(f"heat_wave_in_time, L = {L}, l = {l}: integral x k^2 kappa/(n c_p) - 1 = "
+          f"{integral * a * markov * kappa0 - 1:.2e}")
+    assert abs(integral * a * markov * kappa0 - 1) < 1e-4 and c[-1] < 1e-9
 print("ok")
 PY

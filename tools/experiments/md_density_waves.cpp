@@ -8,6 +8,12 @@
 //     melts the lattice start for 50 collisions per particle, then samples the density's
 //     Fourier amplitudes rho_k = sum_i exp(-i k x_i), k = 2 pi l / L along x and along y for
 //     l = 1, 2, every DT for T_TOTAL: rows (l = 1: x re, x im, y re, y im; l = 2: the same).
+//   md_density_waves heat_density N PHI T_TOTAL DT SEED OUT
+//     the same run as `equilibrium` (the same seed gives the same trajectory and rho_k), and
+//     with rho_k the kinetic energy's amplitudes e_k = sum_i (m v_i^2 / 2) exp(-i k x_i): rows
+//     (l = 1: rho_k x re, im, y re, im, e_k x re, im, y re, im; l = 2: the same), and the
+//     header has T = E/N (constant: elastic) after DT. From the two, the fit forms the heat
+//     density q_k = e_k - h rho_k (h the enthalpy per disk), whose correlation has no sound.
 //   md_density_waves temperature_wave N PHI A MELT T_TOTAL DT SEED OUT
 //     puts T = T0 (1 + A cos k x), k = 2 pi / L, at uniform density on the lattice start
 //     (MELT = 0, the md's temperature_mode) or on the gas after MELT collisions per particle,
@@ -27,6 +33,7 @@
 #include <cstdlib>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 #include <viscogas/md/engine.hpp>
 #include <viscogas/physics/gas.hpp>
@@ -38,6 +45,19 @@ std::complex<double> amplitude(const std::vector<md::Disk>& disks, double k, boo
   std::complex<double> r = 0;
   for (const auto& d : disks) r += std::polar(1.0, -k * (along_x ? d.x : d.y));
   return r;
+}
+
+// rho_k and e_k = sum_i (m S^2 u_i^2 / 2) exp(-i k x_i) (S: the engine's velocity scale).
+std::pair<std::complex<double>, std::complex<double>> density_and_energy(
+    const std::vector<md::Disk>& disks, double k, bool along_x, double mass, double scale) {
+  std::complex<double> rho = 0, energy = 0;
+  const double half_ms2 = 0.5 * mass * scale * scale;
+  for (const auto& d : disks) {
+    const auto phase = std::polar(1.0, -k * (along_x ? d.x : d.y));
+    rho += phase;
+    energy += half_ms2 * (d.ux * d.ux + d.uy * d.uy) * phase;
+  }
+  return {rho, energy};
 }
 
 // Samples every dt from now for t_total; `row` appends one sample's values.
@@ -111,11 +131,12 @@ void mean_squared_displacement(md::Engine& e, double t_total, double dt, double 
 
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
-  const bool eq = mode == "equilibrium", tw = mode == "temperature_wave",
-             sd = mode == "self_diffusion";
-  if (!((eq && argc == 8) || (tw && argc == 10) || (sd && argc == 9))) {
+  const bool eq = mode == "equilibrium", hd = mode == "heat_density",
+             tw = mode == "temperature_wave", sd = mode == "self_diffusion";
+  if (!(((eq || hd) && argc == 8) || (tw && argc == 10) || (sd && argc == 9))) {
     std::fprintf(stderr,
                  "usage: md_density_waves equilibrium N PHI T_TOTAL DT SEED OUT\n"
+                 "       md_density_waves heat_density N PHI T_TOTAL DT SEED OUT\n"
                  "       md_density_waves temperature_wave N PHI A MELT T_TOTAL DT SEED OUT\n"
                  "       md_density_waves self_diffusion N PHI T_TOTAL DT MAXLAG SEED OUT\n");
     return 2;
@@ -151,6 +172,18 @@ int main(int argc, char** argv) {
             const auto x = amplitude(d, l * k1, true);
             const auto y = amplitude(d, l * k1, false);
             o.insert(o.end(), {x.real(), x.imag(), y.real(), y.imag()});
+          }
+        });
+    out.insert(out.end(), rows.begin(), rows.end());
+  } else if (hd) {
+    out.push_back(e.energy_per_particle());  // T (m = 1, two dimensions: E/N = T)
+    const auto rows =
+        sample(e, t_total, dt, [&](const std::vector<md::Disk>& d, std::vector<double>& o) {
+          for (int l = 1; l <= 2; ++l) {
+            const auto [rx, ex] = density_and_energy(d, l * k1, true, 1.0, e.velocity_scale());
+            const auto [ry, ey] = density_and_energy(d, l * k1, false, 1.0, e.velocity_scale());
+            o.insert(o.end(), {rx.real(), rx.imag(), ry.real(), ry.imag(), ex.real(), ex.imag(),
+                               ey.real(), ey.imag()});
           }
         });
     out.insert(out.end(), rows.begin(), rows.end());
