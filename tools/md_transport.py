@@ -166,7 +166,7 @@ def kappa_memory_terms(phi, L, l, q_max=0.6, dephase=True):
     w_s = c * c * (0.5 * (qx / np.sqrt(q2) - px / np.sqrt(p2))) ** 2
     drift = c * (np.sqrt(q2) - np.sqrt(p2)) if dephase else 0.0
     g_s = th["sound_damping"] * (q2 + p2) - 1j * drift
-    return (w_hs, g_hs), (w_s, np.asarray(g_s, complex))
+    return (w_hs, g_hs), (w_s, g_s)
 
 
 def kappa_wave_tail(phi, L, l, q_max=0.6, split=False, dephase=True):

@@ -46,7 +46,7 @@ from scipy.optimize import curve_fit
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
 from md_transport import (compressibility, heat_capacity_p, heat_wave_in_time,  # noqa: E402
-                          henderson_g2, kappa_wave_tail, sound_speed, theory)
+                          henderson_g2, kappa_wave_tail, sound_speed, standard_error, theory)
 
 KAPPA0 = 2.0 / math.sqrt(math.pi)
 
@@ -77,26 +77,29 @@ def autocorrelation(z, lags):
 
 
 def mean_and_error(values):
+    """The mean and its standard error (md_transport.standard_error; nan for one value)."""
     v = np.asarray(values)
-    return v.mean(), (v.std(ddof=1) / math.sqrt(len(v)) if len(v) > 1 else float("nan"))
+    se = standard_error(v)
+    return v.mean(), float("nan") if se is None else se
 
 
-def density_amplitudes(path):
-    """N, phi, L, dt and rho_k's rows (sample, l, [x re, x im, y re, y im]) of an `equilibrium` or
-    a `heat_density` file (4 + 8 m and 5 + 16 m doubles: never both)."""
+def read_waves(path):
+    """N, phi, L, dt, T and the rows (sample, l, columns) of an `equilibrium` file (4 + 8 m
+    doubles: columns rho_k x re, im, y re, im; T None) or a `heat_density` file (5 + 16 m: T,
+    then rho_k's four columns and e_k's four). The two sizes never coincide."""
     raw = np.fromfile(path, dtype=np.float64)
+    head = int(raw[0]), float(raw[1]), float(raw[2]), float(raw[3])
     if (len(raw) - 4) % 8 == 0:
-        return int(raw[0]), float(raw[1]), float(raw[2]), float(raw[3]), raw[4:].reshape(-1, 2, 4)
+        return (*head, None, raw[4:].reshape(-1, 2, 4))
     if (len(raw) - 5) % 16 == 0:
-        rows = raw[5:].reshape(-1, 2, 8)[:, :, :4]
-        return int(raw[0]), float(raw[1]), float(raw[2]), float(raw[3]), rows
+        return (*head, float(raw[4]), raw[5:].reshape(-1, 2, 8))
     sys.exit(f"fit_density_waves: {path} is neither an equilibrium nor a heat_density file")
 
 
 def equilibrium(files, t_from, t_to):
     by_l = {1: [], 2: []}
     for path in files:
-        N, phi, L, dt, x = density_amplitudes(path)
+        N, phi, L, dt, _, x = read_waves(path)
         n = N / L**2
         lags = int(t_to / dt) + 1
         t = np.arange(lags) * dt
@@ -134,12 +137,13 @@ def heat_density(files, t_from, t_to):
     by_l, curves = {1: [], 2: []}, {1: [], 2: []}
     gas = None
     for path in files:
-        raw = np.fromfile(path, dtype=np.float64)
-        N, phi, L, dt, T = int(raw[0]), float(raw[1]), float(raw[2]), float(raw[3]), float(raw[4])
+        N, phi, L, dt, T, x = read_waves(path)
+        if T is None:
+            sys.exit(f"fit_density_waves: {path} is an equilibrium file (no e_k); heat_density "
+                     "needs md_density_waves heat_density's")
         if gas not in (None, (N, phi, dt)):
             sys.exit("fit_density_waves: the files differ in N, phi or dt")
         gas = (N, phi, dt)
-        x = raw[5:].reshape(-1, 2, 8)
         n = N / L**2
         h = T * (1.0 + compressibility(phi)[0])
         cp = heat_capacity_p(phi)
