@@ -172,6 +172,8 @@ HydroProblem::HydroProblem(const cases::CaseDocument& c) {
     initial.mode_index = static_cast<int>(c.get_int("hydro.initial.mode_index"));
   }
   if (c.has("hydro.initial.noise_scale")) initial.scale = c.get_float("hydro.initial.noise_scale");
+  if (c.has("hydro.initial.density_noise"))
+    initial.density_noise = c.get_string("hydro.initial.density_noise");
   initial.particles_per_cell =
       gas.number_density() * box_side * box_side / (static_cast<double>(nx) * ny);
   initial.seed = static_cast<std::uint64_t>(c.get_int("seed"));

@@ -189,6 +189,14 @@ void add_hydro_schema(Schema& s) {
                .min = 0.0,
                .min_exclusive = true,
                .when = {hydro, {"hydro.initial.kind", {"thermal_noise"}}}});
+  k.push_back({.path = "hydro.initial.density_noise",
+               .type = ValueType::kString,
+               .description = "distribution of each cell's initial density: gaussian (can draw "
+                              "a density <= 0 where cells hold few disks) or gamma (the same mean "
+                              "and variance, always positive)",
+               .default_toml = "\"gaussian\"",
+               .choices = {"gaussian", "gamma"},
+               .when = {hydro, {"hydro.initial.kind", {"thermal_noise"}}}});
   k.push_back(
       {.path = "hydro.initial.amplitude",
        .type = ValueType::kFloat,

@@ -1,5 +1,6 @@
 // Hydro invariants: conservation to round-off, positivity, and per-effect properties that
 // every registered effect must have (so a new effect is tested the day it is registered).
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
@@ -232,6 +233,49 @@ TEST_CASE("a forward-Euler step of dt_FE makes no new extremum through the diffu
       INFO("dt_FE " << dt_fe << ", worst excursion " << worst << " of the stencil's range");
       CHECK(violations == 0);
     }
+}
+
+TEST_CASE("thermal noise: gamma-distributed densities stay positive where Gaussian ones cannot",
+          "[unit]") {
+  // 2 and 0.5 disks per cell on 64^2 cells: a Gaussian density of spread 1/sqrt(2) or
+  // sqrt(2) draws nu <= 0 in hundreds of cells; Gamma(a = N_c)/a has the same mean and
+  // variance and skewness 2/sqrt(a). Tolerances: 5 standard errors of the sample variance
+  // and skewness over 4096 cells (their scatter over 2000 numpy samples: 0.013 and 0.087 at
+  // a = 2, 0.078 and 0.22 at a = 0.5).
+  Setup s(64, 64, 400.0, {"pressure"});
+  const auto& L = s.rhs->layout();
+  for (const auto& [per_cell, var_tol, skew_tol] :
+       std::vector<std::array<double, 3>>{{2.0, 0.07, 0.44}, {0.5, 0.4, 1.1}}) {
+    INFO(per_cell << " disks per cell");
+    auto ic = noise(per_cell, 3);
+    CHECK_THROWS_WITH(s.initial(ic), Catch::Contains("hydro.initial.density_noise = \"gamma\""));
+    ic.density_noise = "gamma";
+    const auto y = s.initial(ic);
+    double mean = 0, var = 0, skew = 0, px = 0, py = 0, nu_min = INFINITY;
+    for (std::size_t k = 0; k < L.n; ++k) {
+      mean += y[L.nu() + k];
+      nu_min = std::min(nu_min, y[L.nu() + k]);
+      px += y[L.px() + k];
+      py += y[L.py() + k];
+    }
+    mean /= L.n;
+    for (std::size_t k = 0; k < L.n; ++k) {
+      const double d = y[L.nu() + k] - mean;
+      var += d * d / L.n;
+      skew += d * d * d / L.n;
+    }
+    skew /= std::pow(var, 1.5);
+    CHECK(nu_min > 0.0);
+    CHECK(std::abs(mean - 1.0) < 1e-14);
+    CHECK(std::abs(px) < 1e-12);
+    CHECK(std::abs(py) < 1e-12);
+    CHECK(std::abs(var - 1.0 / per_cell) < var_tol);
+    CHECK(std::abs(skew - 2.0 / std::sqrt(per_cell)) < skew_tol);
+    // The velocities keep their spread, 1/sqrt(2 N_c) per component.
+    double w2 = 0;
+    for (std::size_t k = 0; k < L.n; ++k) w2 += y[L.px() + k] * y[L.px() + k] / L.n;
+    CHECK(std::abs(w2 * 2.0 * per_cell - 1.0) < 0.11);  // 5 standard errors, sqrt(2/4096)
+  }
 }
 
 TEST_CASE("hydro's eps_T from delta' equals the collision model's eps(v_T(T))", "[unit]") {
