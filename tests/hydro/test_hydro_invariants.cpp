@@ -276,6 +276,11 @@ TEST_CASE("thermal noise: gamma-distributed densities stay positive where Gaussi
     for (std::size_t k = 0; k < L.n; ++k) w2 += y[L.px() + k] * y[L.px() + k] / L.n;
     CHECK(std::abs(w2 * 2.0 * per_cell - 1.0) < 0.11);  // 5 standard errors, sqrt(2/4096)
   }
+  // So few disks per cell that Gamma(a) draws underflow to 0 (a = 1e-3: P(G < 1e-300) ~
+  // 0.5): refused, not passed on as a vacuum.
+  auto sparse = noise(1e-3, 3);
+  sparse.density_noise = "gamma";
+  CHECK_THROWS_WITH(s.initial(sparse), Catch::Contains("gamma draws this small underflow"));
 }
 
 TEST_CASE("hydro's eps_T from delta' equals the collision model's eps(v_T(T))", "[unit]") {
