@@ -189,7 +189,7 @@ def kappa_wave_tail(phi, L, l, q_max=0.6, split=False, dephase=True):
     return parts if split else sum(parts)
 
 
-def heat_wave_in_time(phi, L, l, kappa_b, t_end, dt, q_max=0.6, step=0.05):
+def heat_wave_in_time(phi, L, l, kappa_b, t_end, dt, q_max=0.6, step=0.05, lattice=False):
     """Mode coupling's heat wave in time: the heat density's correlation C(t) (C(0) = 1) of the
     wave k = 2 pi l / L in a periodic box of side L, from
         C'(t) = -(k^2 / (n c_p)) [kappa_b C(t) + int_0^t M(t - s) C(s) ds],
@@ -198,7 +198,12 @@ def heat_wave_in_time(phi, L, l, kappa_b, t_end, dt, q_max=0.6, step=0.05):
     as it builds up and while the wave decays. Each pair's convolution y_j = int exp(-g_j (t -
     s)) C(s) ds obeys y_j' = C - g_j y_j; all are stepped together by classical Runge-Kutta,
     `step` at most (0.05: the fastest pair, |g| ~ 1.3 at q_max = 0.6, is resolved). Returns C at
-    t = 0, dt, 2 dt, ..., t_end (units sigma = m = T = 1)."""
+    t = 0, dt, 2 dt, ..., t_end (units sigma = m = T = 1).
+    lattice=True: the slow modes start as on the md's lattice, whose density fluctuations are
+    zero. The heat density is then at 1/c_p of its equilibrium size, each sound at 1 - 1/c_p
+    (its pressure fluctuation, Z^2 T against c^2), the shear modes full. Each refills at twice
+    its amplitude's damping rate (2 D_T q^2, 2 Gamma q^2), and a pair's memory counts the
+    product of its two populations at the time it was excited: y_j' = P_j(t) C - g_j y_j."""
     n, cp = 4.0 * phi / math.pi, heat_capacity_p(phi)
     k = 2.0 * math.pi * l / L
     (w_hs, g_hs), (w_s, g_s) = kappa_memory_terms(phi, L, l, q_max)
@@ -206,22 +211,36 @@ def heat_wave_in_time(phi, L, l, kappa_b, t_end, dt, q_max=0.6, step=0.05):
     g = np.concatenate([g_hs, g_s]).astype(complex)
     a = k * k / (n * cp)
     kb = kappa_b * 2.0 / math.sqrt(math.pi)
+    if lattice:
+        th = theory(phi)
+        _, _, q2, p2, _ = box_pairs(L, l, q_max)
+        heat, sound = 1.0 / cp, 1.0 - 1.0 / cp  # the lattice's populations, of equilibrium's
+        d_t, gamma = th["thermal_diffusivity"], th["sound_damping"]
 
-    def rate(c, y):
-        return -a * (kb * c + np.sum(w * y).real), c - g * y
+        def populations(t):  # heat at q, shear at p; then sound at q, sound at p
+            return np.concatenate([1.0 - (1.0 - heat) * np.exp(-2.0 * d_t * q2 * t),
+                                   (1.0 - (1.0 - sound) * np.exp(-2.0 * gamma * q2 * t))
+                                   * (1.0 - (1.0 - sound) * np.exp(-2.0 * gamma * p2 * t))])
+    else:
+        def populations(t):
+            return 1.0
+
+    def rate(t, c, y):
+        return -a * (kb * c + np.sum(w * y).real), populations(t) * c - g * y
 
     sub = max(1, math.ceil(dt / step - 1e-9))
     h = dt / sub
-    c, y = 1.0, np.zeros_like(w)
+    c, y, t = 1.0, np.zeros_like(w), 0.0
     out = [c]
     for _ in range(int(round(t_end / dt))):
         for _ in range(sub):
-            k1 = rate(c, y)
-            k2 = rate(c + 0.5 * h * k1[0], y + 0.5 * h * k1[1])
-            k3 = rate(c + 0.5 * h * k2[0], y + 0.5 * h * k2[1])
-            k4 = rate(c + h * k3[0], y + h * k3[1])
+            k1 = rate(t, c, y)
+            k2 = rate(t + 0.5 * h, c + 0.5 * h * k1[0], y + 0.5 * h * k1[1])
+            k3 = rate(t + 0.5 * h, c + 0.5 * h * k2[0], y + 0.5 * h * k2[1])
+            k4 = rate(t + h, c + h * k3[0], y + h * k3[1])
             c += h / 6.0 * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0])
             y = y + h / 6.0 * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1])
+            t += h
         out.append(c)
     return np.array(out)
 

@@ -13,7 +13,8 @@
 # at one mode index between two boxes beside mode coupling's (same_index_pairs). Last, the heat
 # wave followed in time with the pairs' memory (heat_wave_in_time): without pairs it is one
 # exponential, and with them its time integral is 1 / (k^2 kappa / (n c_p)) with kappa the
-# Markov value kappa_b + kappa_wave_tail (the memory equation's Laplace transform at z = 0).
+# Markov value kappa_b + kappa_wave_tail (the memory equation's Laplace transform at z = 0);
+# started from the lattice's under-populated modes it decays a little more slowly at first.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 /usr/bin/python3 - "$root/tools" <<'PY'
@@ -90,5 +91,19 @@ for L, l in ((99.08, 1), (99.08, 2)):  # at l = 2 some pairs outlive the wave
     print(f"heat_wave_in_time, L = {L}, l = {l}: integral x k^2 kappa/(n c_p) - 1 = "
           f"{integral * a * markov * kappa0 - 1:.2e}")
     assert abs(integral * a * markov * kappa0 - 1) < 1e-4 and c[-1] < 1e-9
+    # From the lattice's populations (heat density 1/c_p, sounds 1 - 1/c_p, refilling): with no
+    # pair the same exponential; with pairs less memory at first, so a slower decay, by 0.3-2%
+    # over the first lifetime (0.4% and 0.7% here), less later as the modes refill.
+    c0 = heat_wave_in_time(0.2, L, l, 1.45, 100.0, 0.5, q_max=0.05, lattice=True)
+    assert np.abs(c0 - np.exp(-a * 1.45 * kappa0 * 0.5 * np.arange(len(c0)))).max() < 1e-12
+    cl = heat_wave_in_time(0.2, L, l, 1.45, 2000.0 / l**2, 0.25, lattice=True)
+    assert (cl[1:] > c[1:]).all()
+    t, life = 0.25 * np.arange(len(c)), 1.0 / (a * markov * kappa0)
+    def rate_ratio(t0, t1):
+        m = (t >= t0) & (t <= t1)
+        return np.polyfit(t[m], np.log(cl[m]), 1)[0] / np.polyfit(t[m], np.log(c[m]), 1)[0]
+    early, late = rate_ratio(4.0, life), rate_ratio(life, 2.0 * life)
+    print(f"lattice start, l = {l}: rate / equilibrium's {early:.4f} (first lifetime), {late:.4f} (second)")
+    assert 0.98 < early < 0.997 and early < late < 1.0
 print("ok")
 PY
