@@ -155,6 +155,9 @@ expect 0 "kappa/kappa0 from C_q, one exponential" -- /usr/bin/python3 "$tools/ex
 # F(k, t) reads both kinds of file; the same run gives the same value twice.
 expect 0 "" -- /usr/bin/python3 "$tools/experiments/fit_density_waves.py" equilibrium "$tmp/eq.bin" "$tmp/hd.bin" --from 0.5 --to 5
 grep -qE "^l = 1, k = [0-9.]+: kappa/kappa0 per file \[([0-9.]+), \1\]" "$tmp/out" || { echo "FAIL: F(k, t) of one run from both files differs"; cat "$tmp/out"; fail=1; }
+# Runs of different lengths are pooled weighted by length (a run's variance ~ 1 / length); equal
+# weights give the plain mean and standard error.
+expect 0 "weights ok" -- /usr/bin/python3 -c "import sys; sys.path.insert(0, '$tools/experiments'); from fit_density_waves import mean_and_error as m; assert m([1.0, 2.0], [5, 5]) == m([1.0, 2.0]) == (1.5, 0.5); a, e = m([1.0, 2.0], [3, 1]); assert abs(a - 1.25) < 1e-15 and abs(e - 0.75 ** 0.5 / 2) < 1e-15, (a, e); print('weights ok')"
 # self_diffusion: lags 0.5, 1, 1.5, 2 (MAXLAG 2), then 8 pieces of sums and counts; the fit reads it.
 expect 0 "" -- "$dw" self_diffusion 400 0.2 20 0.5 2 1 "$tmp/sd.bin"
 [ "$(stat -c %s "$tmp/sd.bin")" = $((8 * (4 + 1 + 4 + 8 * 2 * 4))) ] || { echo "FAIL: self_diffusion wrote $(stat -c %s "$tmp/sd.bin") bytes"; fail=1; }

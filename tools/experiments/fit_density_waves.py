@@ -17,7 +17,8 @@ units of kappa0 = (2/sigma) sqrt(T/(pi m)) (sigma = m = T = 1; c_p: md_transport
   - equilibrium: a = F(k, t) / F(k, 0), the density's intermediate scattering function of
     each file (mean over origins, the x and y directions), per l = 1, 2 (heat_density files
     hold the same rho_k and may be given too); the heat part's weight should be 1 - 1/gamma =
-    1 - 1/c_p. One value per file, then their mean and its standard error.
+    1 - 1/c_p. One value per file, then their mean and its standard error (weighted by run
+    length when the runs differ in length: a run's variance goes as 1 / its length).
   - temperature_wave: a = the files' mean of 2/N Re rho_k (a temperature wave at uniform
     density starts the heat mode and sound of nearly equal amplitude); the error from a
     jackknife over 8 groups of files.
@@ -76,11 +77,18 @@ def autocorrelation(z, lags):
     return np.fft.ifft(fz * np.conj(fz))[:lags].real / (len(z) - np.arange(lags))
 
 
-def mean_and_error(values):
-    """The mean and its standard error (md_transport.standard_error; nan for one value)."""
+def mean_and_error(values, weights=None):
+    """The mean and its standard error (md_transport.standard_error; nan for one value).
+    weights (e.g. each run's length, if a value's variance goes as 1 / weight): the weighted
+    mean, and as its error sqrt(sum w (x - mean)^2 / ((n - 1) sum w)), which for equal weights
+    is the unweighted one's."""
     v = np.asarray(values)
-    se = standard_error(v)
-    return v.mean(), float("nan") if se is None else se
+    if weights is None or len(v) < 2 or np.ptp(weights) == 0:
+        se = standard_error(v)
+        return v.mean(), float("nan") if se is None else se
+    w = np.asarray(weights, dtype=float)
+    mean = float(np.sum(w * v) / np.sum(w))
+    return mean, float(math.sqrt(np.sum(w * (v - mean) ** 2) / ((len(v) - 1) * np.sum(w))))
 
 
 def read_waves(path):
@@ -108,13 +116,14 @@ def equilibrium(files, t_from, t_to):
             F = sum(autocorrelation(x[:, li, c] + 1j * x[:, li, c + 1], lags) for c in (0, 2)) / 2
             y = F / F[0]
             p, kappa = fit(t, y, t >= t_from, k, n, phi, 1 - 1 / heat_capacity_p(phi))
-            by_l[l].append((kappa, p[0], p[4] / (sound_speed(phi) * k), F[0] / N, k))
+            by_l[l].append((kappa, p[0], p[4] / (sound_speed(phi) * k), F[0] / N, k, len(x) * dt))
     for l, v in by_l.items():
         v = np.array(v)
-        kap = v[:, 0]
-        mean, se = mean_and_error(kap)
+        kap, length = v[:, 0], v[:, 5]
+        mean, se = mean_and_error(kap, length)  # a run's variance goes as 1 / its length
         cp = heat_capacity_p(phi)
-        print(f"l = {l}, k = {v[0, 4]:.4f}: kappa/kappa0 per file {np.round(kap, 3).tolist()}, mean "
+        weighted = " (weighted by run length)" if np.ptp(length) > 0 else ""
+        print(f"l = {l}, k = {v[0, 4]:.4f}: kappa/kappa0 per file {np.round(kap, 3).tolist()}, mean{weighted} "
               f"{mean:.3f} +- {se:.3f}; heat weight {v[:, 1].mean():.3f} (1 - 1/gamma = "
               f"{1 - 1 / cp:.3f}), sound frequency / c k {v[:, 2].mean():.3f}, S(k) {v[:, 3].mean():.3f}")
 
