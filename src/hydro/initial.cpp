@@ -67,8 +67,8 @@ void set_initial_state(const Grid& g, const InitialCondition& ic, std::vector<do
     RandomStream random(ic.seed);
     const double s_rho = ic.scale / std::sqrt(ic.particles_per_cell);
     const double s_w = ic.scale / std::sqrt(2.0 * ic.particles_per_cell);
-    const bool gamma = ic.density_noise == "gamma";
-    if (gamma) {  // mean 1, variance s_rho^2, positive (unless a draw underflows to 0)
+    const bool use_gamma = ic.density_noise == "gamma";
+    if (use_gamma) {  // mean 1, variance s_rho^2, positive (unless a draw underflows to 0)
       const double shape = 1.0 / (s_rho * s_rho);
       for (std::size_t c = 0; c < n; ++c) y[L.nu() + c] = random.gamma(shape) / shape;
       double mean = 0.0;
@@ -89,10 +89,10 @@ void set_initial_state(const Grid& g, const InitialCondition& ic, std::vector<do
                     "thermal noise drew a non-positive density in %zu of %zu cells: at %.3g "
                     "disks per cell its spread is %.3g; %s",
                     bad, n, ic.particles_per_cell, s_rho,
-                    gamma ? "gamma draws this small underflow: use fewer cells or lower "
-                            "hydro.initial.noise_scale"
-                          : "set hydro.initial.density_noise = \"gamma\" (the same mean and "
-                            "variance, always positive) or lower hydro.initial.noise_scale");
+                    use_gamma ? "gamma draws this small underflow: use fewer cells or lower "
+                                "hydro.initial.noise_scale"
+                              : "set hydro.initial.density_noise = \"gamma\" (the same mean and "
+                                "variance, always positive) or lower hydro.initial.noise_scale");
       throw std::invalid_argument(what);
     }
     for (std::size_t c = 0; c < n; ++c) y[L.px() + c] = s_w * random.gaussian();
