@@ -77,6 +77,12 @@ def autocorrelation(z, lags):
     return np.fft.ifft(fz * np.conj(fz))[:lags].real / (len(z) - np.arange(lags))
 
 
+def density_correlation(x, li, lags):
+    """F(k, t) unnormalised: rho_k's autocorrelation (columns 0-3 of read_waves' rows, mode li),
+    the mean of the x and y directions."""
+    return sum(autocorrelation(x[:, li, c] + 1j * x[:, li, c + 1], lags) for c in (0, 2)) / 2
+
+
 def mean_and_error(values, weights=None):
     """The mean and its standard error (md_transport.standard_error; nan for one value).
     weights (e.g. each run's length, if a value's variance goes as 1 / weight): the weighted
@@ -113,7 +119,7 @@ def equilibrium(files, t_from, t_to):
         t = np.arange(lags) * dt
         for li, l in enumerate((1, 2)):
             k = 2 * math.pi * l / L
-            F = sum(autocorrelation(x[:, li, c] + 1j * x[:, li, c + 1], lags) for c in (0, 2)) / 2
+            F = density_correlation(x, li, lags)
             y = F / F[0]
             p, kappa = fit(t, y, t >= t_from, k, n, phi, 1 - 1 / heat_capacity_p(phi))
             by_l[l].append((kappa, p[0], p[4] / (sound_speed(phi) * k), F[0] / N, k, len(x) * dt))
@@ -161,7 +167,7 @@ def heat_density(files, t_from, t_to):
         sel = t >= t_from
         for li, l in enumerate((1, 2)):
             k = 2 * math.pi * l / L
-            F = sum(autocorrelation(x[:, li, c] + 1j * x[:, li, c + 1], lags) for c in (0, 2)) / 2
+            F = density_correlation(x, li, lags)
             _, kappa_f = fit(t, F / F[0], sel, k, n, phi, 1 - 1 / cp)
             q = [x[:, li, c + 4] + 1j * x[:, li, c + 5] - h * (x[:, li, c] + 1j * x[:, li, c + 1])
                  for c in (0, 2)]
