@@ -1,6 +1,6 @@
 // `viscogas bench md`: collisions per second and bytes per particle at N = 1e4 and 1e5
-// (or the N of --sizes), elastic and viscoelastic, phi = 0.2 (physics.md s.1). Prints what
-// it measured.
+// (or the N of --sizes), elastic and viscoelastic, phi = 0.2 (physics.md s.1; --phi for
+// others). Prints what it measured.
 //
 // The speed of a shared machine varies from one minute to the next (here by up to 40%), so
 // with --repeat R every configuration is measured R times, the configurations taking turns,
@@ -131,12 +131,12 @@ MdSample measure(std::span<md::Engine> parts, int chunks, std::uint64_t visit = 
 }
 
 // The benches' homogeneous gas: n disks (sigma = m = T0 = 1) from the initial lattice,
-// melted by 10 collisions per particle.
+// melted by `melt` collisions per particle.
 md::Engine melted_gas(const physics::Gas& gas, const physics::CollisionModel& model, std::size_t n,
-                      std::uint64_t seed = 1) {
+                      std::uint64_t seed = 1, std::uint64_t melt = 10) {
   const double L = gas.box_side(static_cast<double>(n));
   md::Engine e(L, 1.0, 1.0, model, md::initial_disks(n, L, 1.0, 1.0, 1.0, seed));
-  e.run(5 * n);
+  e.run(melt * n / 2);
   return e;
 }
 
@@ -355,7 +355,7 @@ int bench_md_spread(const std::string& checkpoint_dir, std::size_t n) {
 }
 
 int bench_md(bool quick, const std::string& checkpoint_dir, int repeat,
-             const std::vector<std::size_t>& sizes) {
+             const std::vector<std::size_t>& sizes, double phi) {
   fmt::print("viscogas {} bench md: hard disks, one core\n", version());
   fmt::print("memory before: {}\n", memory_latency());
   const int chunks = quick ? 2 : 10;
@@ -371,10 +371,14 @@ int bench_md(bool quick, const std::string& checkpoint_dir, int repeat,
                 repeat);
     return 0;
   }
-  const physics::Gas gas;
-  fmt::print("homogeneous gas, phi = 0.2, after 10 collisions per particle melting the lattice:\n");
-  std::vector<Config> configs;
+  const physics::Gas gas{.phi = phi};
   const auto& ns = sizes.empty() ? kBenchMdSizes : sizes;
+  fmt::print("homogeneous gas, phi = {}, after 10 collisions per particle melting the lattice\n",
+             phi);
+  for (const std::size_t n : ns)  // (cells wider than sigma in dilute gases: cell_width_rule)
+    fmt::print("  N = {}: cells {:.3g} sigma wide\n", n,
+               melted_gas(gas, *bench_models()[0], n, 1, 0).cell_width());
+  std::vector<Config> configs;
   for (const std::size_t n : ns) {
     for (const physics::CollisionModel* m : bench_models()) {
       configs.push_back({n, m->name(), [&gas, m, n, chunks] {

@@ -69,6 +69,12 @@ int main(int argc, char** argv) {
                                fmt::join(viscogas::app::kBenchMdSizes, ",")))
       ->delimiter(',')
       ->check(CLI::Range(std::size_t{100}, std::size_t{10000000}));
+  double bench_phi = 0.0;  // 0: not given (0.2)
+  bench
+      ->add_option("--phi", bench_phi,
+                   "md: packing fraction of the homogeneous gas (default 0.2; below ~0.13 the "
+                   "cells are wider than sigma, docs/md.md \"Dilute gases\")")
+      ->check(CLI::Range(1e-4, 0.5));
   int bench_split = 0;  // 0: not given
   bench
       ->add_option("--split", bench_split,
@@ -135,6 +141,13 @@ int main(int argc, char** argv) {
         fmt::print(stderr, "viscogas: --split and --visits are options of bench md\n");
         return 2;
       }
+      if (bench_phi != 0.0 &&
+          (bench_what != "md" || !bench_checkpoint.empty() || bench_split != 0 || bench_spread)) {
+        fmt::print(stderr,
+                   "viscogas: --phi is an option of bench md's homogeneous gas (not with "
+                   "--checkpoint, --split or --spread)\n");
+        return 2;
+      }
       if (bench_what != "md" && bench_spread) {
         fmt::print(stderr, "viscogas: --spread is an option of bench md\n");
         return 2;
@@ -177,7 +190,8 @@ int main(int argc, char** argv) {
         return viscogas::app::bench_work_precision(bench_quick, bench_repeat);
       return bench_what == "md"
                  ? viscogas::app::bench_md(bench_quick, bench_checkpoint,
-                                           bench_repeat ? bench_repeat : 1, bench_sizes)
+                                           bench_repeat ? bench_repeat : 1, bench_sizes,
+                                           bench_phi != 0.0 ? bench_phi : 0.2)
                  : viscogas::app::bench_hydro(bench_quick);
     } else if (app.got_subcommand("keys")) {
       fmt::print("{}", viscogas::cases::schema_markdown(viscogas::cases::case_schema()));

@@ -12,9 +12,9 @@ namespace {
 // (about that many events per bucket); measured in `viscogas bench md`.
 constexpr double kEventsPerBucket = 2.0;
 
-// More candidates than kCellCapacity per cell: only possible with overlapping disks.
+// More candidates than a cell's capacity per cell: only possible with overlapping disks.
 [[noreturn]] void throw_overlap() {
-  throw std::logic_error("md: more than 4 disks in one cell, so disks overlap");
+  throw std::logic_error("md: more disks in one cell than fit there without overlapping");
 }
 }  // namespace
 
@@ -87,10 +87,20 @@ double Engine::scaled_energy_sum() const {
 // same order as the uninterrupted one), cell lists, every event predicted, a fresh queue.
 void Engine::rebuild() {
   const int n = static_cast<int>(p_.size());
-  m_ = std::max(3, static_cast<int>(std::floor(L_ / sigma_)));
-  if (m_ > 32767) throw std::invalid_argument("md: box wider than 32767 disk diameters");
+  const double width = min_cell_width_ > 0 ? std::max(sigma_, min_cell_width_)
+                                           : cell_width_rule(sigma_, n / (L_ * L_));
+  m_ = std::max(3, static_cast<int>(std::floor(L_ / width)));
+  if (m_ > 32767) throw std::invalid_argument("md: more than 32767 cells per side");
   cell_ = L_ / m_;
   if (cell_ < sigma_) throw std::invalid_argument("md: box smaller than three disk diameters");
+  // Points at mutual distance >= 1 in a convex polygon of area A and perimeter P number at
+  // most 2 A / sqrt(3) + P / 2 + 1 (Oler's inequality, N. Oler, Acta Math. 105, 19 (1961);
+  // squares 1 and 2 wide reach its floor, 4 and 9, on a unit grid). A square narrower than
+  // sqrt(2) holds at most 4: each quarter's diagonal is shorter than 1.
+  const double w = cell_ / sigma_;
+  cell_capacity_ = w < std::numbers::sqrt2
+                       ? kCellCapacity
+                       : static_cast<int>(2.0 / std::sqrt(3.0) * w * w + 2.0 * w + 1.0);
   // Sorted by a counting sort over the cells (the disks are nearly in cell order already,
   // from the last rebuild, so this reads memory almost in sequence), then by id within each
   // cell: the order a sort by (cell, id) gives. The cell lists' arrays, rebuilt below, serve
@@ -228,6 +238,24 @@ void Engine::cell_remove(int i, int c) {
   return std::max(now_, a.t + std::min(tx, ty));
 }
 
+// The candidates' collisions with disk i (at xi, yi now), the earliest into best.
+[[gnu::always_inline]] inline void Engine::test_candidates(int i, const int* cand, int n, double xi,
+                                                           double yi, bool interior,
+                                                           Particle& best) const {
+  const Particle* const p = p_.data();
+  const auto& a = p[i];
+  const double s2 = sigma_ * sigma_, now = now_;
+  for (int k = 0; k < n; ++k) {
+    // Disk i itself is among the candidates of find_collision: rx = ry = vx = vy = 0 exactly
+    // (the same expressions), so it is dropped as receding, without a branch of its own.
+    const int j = cand[k];
+    const auto& b = p[j];
+    double rx = b.x + b.ux * (now - b.t) - xi, ry = b.y + b.uy * (now - b.t) - yi;
+    if (!interior) minimum_image(rx, ry);
+    pair_test(a, b, j, rx, ry, s2, now, best);
+  }
+}
+
 // Collisions of disk i (at xi, yi now) with the disks of the given cells earlier than
 // best.coll_time. At large N much of the cost is cache misses: the cells are all read
 // first and the disks in them all fetched before any is used, so that the misses overlap
@@ -244,25 +272,30 @@ void Engine::cell_remove(int i, int c) {
   const Particle* const p = p_.data();
   // Gather the cells' disks from their lists (the links are in next_, 4 bytes a disk, not in
   // the disks' own lines), then ask for all of them. No more than kCellCapacity disks fit in
-  // a cell without overlapping, so more than 9 x 4 candidates would mean overlapping disks.
+  // a cell narrower than sqrt(2) sigma without overlapping: more than 9 x 4 candidates mean
+  // wider cells (a dilute gas) or overlapping disks, for scan_crowded_cells to tell apart.
   constexpr int kMaxCandidates = 9 * kCellCapacity;
   int cand[kMaxCandidates];
   int n = 0;
   for (int k = 0; k < ncells; ++k)
     for (int j = head[cells[k]]; j >= 0; j = next[j]) cand[std::min(n++, kMaxCandidates - 1)] = j;
-  if (n > kMaxCandidates) throw_overlap();
-  for (int k = 0; k < n; ++k) __builtin_prefetch(&p[cand[k]]);
-  const auto& a = p[i];
-  const double s2 = sigma_ * sigma_, now = now_;
-  for (int k = 0; k < n; ++k) {
-    // Disk i itself is among the candidates of find_collision: rx = ry = vx = vy = 0 exactly
-    // (the same expressions), so it is dropped as receding, without a branch of its own.
-    const int j = cand[k];
-    const auto& b = p[j];
-    double rx = b.x + b.ux * (now - b.t) - xi, ry = b.y + b.uy * (now - b.t) - yi;
-    if (!interior) minimum_image(rx, ry);
-    pair_test(a, b, j, rx, ry, s2, now, best);
+  if (n > kMaxCandidates) [[unlikely]] {
+    scan_crowded_cells(i, cells, ncells, xi, yi, interior, best);
+    return;
   }
+  for (int k = 0; k < n; ++k) __builtin_prefetch(&p[cand[k]]);
+  test_candidates(i, cand, n, xi, yi, interior, best);
+}
+
+// scan_cells for more candidates than its stack array holds: in cells wider than sqrt(2)
+// sigma (dilute gases), else only with overlapping disks.
+[[gnu::noinline]] void Engine::scan_crowded_cells(int i, const int* cells, int ncells, double xi,
+                                                  double yi, bool interior, Particle& best) const {
+  crowded_.clear();
+  for (int k = 0; k < ncells; ++k)
+    for (int j = head_[cells[k]]; j >= 0; j = next_[j]) crowded_.push_back(j);
+  if (crowded_.size() > static_cast<std::size_t>(ncells) * cell_capacity_) throw_overlap();
+  test_candidates(i, crowded_.data(), static_cast<int>(crowded_.size()), xi, yi, interior, best);
 }
 
 // Whether disk a (at separation rx, ry from it now) meets disk b = p_[j] before
@@ -321,7 +354,10 @@ void Engine::predict_pair(int i, int j) {
       near[slot] = bits;
     }
   }
-  if (n > kMaxCandidates) throw_overlap();
+  if (n > kMaxCandidates) [[unlikely]] {
+    predict_crowded_pair(i, j);
+    return;
+  }
   for (int k = 0; k < n; ++k) __builtin_prefetch(&p[cand[k]]);
   // Both were just advanced to now_ by collide(): their positions now are x, y.
   a.coll_time = b.coll_time = INFINITY;
@@ -336,6 +372,14 @@ void Engine::predict_pair(int i, int j) {
   }
   schedule(i);
   schedule(j);
+}
+
+// predict_pair for more candidates than its stack array holds: wide cells (a dilute gas),
+// whose predictions scan_crowded_cells makes, or overlapping disks.
+[[gnu::noinline]] void Engine::predict_crowded_pair(int i, int j) {
+  if (cell_capacity_ == kCellCapacity) throw_overlap();
+  predict(i);
+  predict(j);
 }
 
 // The earliest collision of disk i from now_ with a disk in the 3x3 cells around it.
@@ -642,7 +686,8 @@ RunStop Engine::run_events(std::uint64_t target, double t_max) {
 
 std::size_t Engine::memory_bytes() const {
   return p_.capacity() * sizeof(Particle) + id_.capacity() * sizeof(int) +
-         (head_.capacity() + next_.capacity()) * sizeof(std::int32_t) + queue_.memory_bytes();
+         (head_.capacity() + next_.capacity()) * sizeof(std::int32_t) +
+         crowded_.capacity() * sizeof(int) + queue_.memory_bytes();
 }
 
 double Engine::physical_time() const {
@@ -677,6 +722,18 @@ double Engine::min_separation() const {
         }
   }
   return best;
+}
+
+// Wider cells mean fewer crossings per free path but more candidates per prediction: at
+// phi = 0.2 sigma-wide cells were fastest (cells 1.2-2 sigma wide: the same or up to 20%
+// slower, docs/md.md "Performance"). In dilute gases the crossings, ~ l0 / w per free path
+// l0 ~ 1 / (n sigma), dominate; the candidates of a 3x3 neighbourhood, 9 n w^2, balance them
+// at w ~ n^(-2/3), and the fastest widths measured (bench of 2026-12-18, elastic, N = 1e4:
+// 2, 5-6 and 12-24 sigma at phi = 0.05, 0.01, 0.002, docs/md.md "Dilute gases") follow
+// w = 0.26 sigma phi^(-2/3). Above phi ~ 0.13 that is below sigma.
+double cell_width_rule(double sigma, double number_density) {
+  const double phi = std::numbers::pi / 4.0 * number_density * sigma * sigma;
+  return sigma * std::max(1.0, 0.26 * std::pow(phi, -2.0 / 3.0));
 }
 
 std::size_t initial_lattice_side(std::size_t n) {

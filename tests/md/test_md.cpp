@@ -10,10 +10,11 @@ using Catch::Matchers::WithinRel;
 
 namespace {
 struct Box {
-  physics::Gas gas;  // phi = 0.2, sigma = m = T0 = 1
+  physics::Gas gas;  // phi = 0.2 unless given, sigma = m = T0 = 1
   std::size_t n;
   double L;
-  explicit Box(std::size_t n_) : n(n_), L(gas.box_side(static_cast<double>(n_))) {}
+  explicit Box(std::size_t n_, double phi = 0.2)
+      : gas{.phi = phi}, n(n_), L(gas.box_side(static_cast<double>(n_))) {}
   md::Engine engine(const physics::CollisionModel& m, std::uint64_t seed = 1) const {
     return md::Engine(L, 1.0, 1.0, m, md::initial_disks(n, L, 1.0, 1.0, 1.0, seed));
   }
@@ -116,6 +117,77 @@ TEST_CASE("md: boxes 3 to 7 cells wide, where neighbourhoods wrap: conservation,
     e.total_momentum(px, py);
     CHECK(std::abs(px) + std::abs(py) < 1e-12 * n);
   }
+}
+
+TEST_CASE("md dilute gas: wide cells; collision frequency and pressure against Enskog theory",
+          "[md]") {
+  // phi = 0.01: cells 5.6 sigma wide (cell_width_rule; sigma-wide ones would make a disk
+  // cross ~35 cells per free path). N = 4000, 300 collisions per particle after 50; the same
+  // 1% bounds as at phi = 0.2 (statistics ~0.15%; g2 = 1.0155 here).
+  const Box b(4000, 0.01);
+  const physics::ElasticModel el;
+  auto e = b.engine(el);
+  CHECK(e.cell_width() > 5.0);
+  CHECK(e.cell_width() < 6.0);
+  e.run(50 * b.n / 2);
+  const double t0 = e.physical_time(), v0 = e.stats().virial;
+  const auto c0 = e.stats().collisions;
+  e.run(300 * b.n / 2);
+  const double dt = e.physical_time() - t0, T = e.energy_per_particle(), n = b.n / (b.L * b.L);
+  const double omega = 2.0 * static_cast<double>(e.stats().collisions - c0) / b.n / dt;
+  const double p = n * T + (e.stats().virial - v0) / (2.0 * b.L * b.L * dt);
+  CHECK_THAT(omega, WithinRel(b.gas.collision_frequency(T), 0.01));
+  CHECK_THAT(p / (n * T), WithinRel(b.gas.compressibility(1.0), 0.01));
+  CHECK(std::abs(T - 1.0) < 1e-11);
+  // Crossings per collision: ~12 with these cells, against ~70 with sigma-wide ones.
+  CHECK(static_cast<double>(e.stats().cell_crossings) / e.stats().collisions < 20.0);
+  e.synchronise();
+  CHECK(e.min_separation() > 1.0 - 1e-9);
+}
+
+TEST_CASE("md: the cell width changes the trajectory only by round-off, crowded cells included",
+          "[md]") {
+  // A dilute box (phi = 0.01, cells 5.6 sigma wide, each can hold 48 centres) with a dense
+  // patch: 400 disks on a square lattice of spacing 1.1 sigma in one corner, ~25 to a cell,
+  // so that most predictions there see more candidates than the stack arrays hold and take
+  // the crowded path (scan_crowded_cells, predict_crowded_pair). The same run with cells
+  // sigma wide (set_min_cell_width) must make the same collisions: the cells only choose
+  // whom to test, and the disks' positions differ only where a crossing moved one.
+  const Box b(2000, 0.01);
+  auto disks = md::initial_disks(b.n, b.L, 1.0, 1.0, 1.0, 4);
+  for (std::size_t k = 0; k < 400; ++k) {
+    disks[k].x = 2.0 + 1.1 * static_cast<double>(k % 20);
+    disks[k].y = 2.0 + 1.1 * static_cast<double>(k / 20);
+  }
+  for (std::size_t k = 400; k < b.n; ++k)  // the lattice's rest, squeezed out of the patch
+    disks[k].x = 30.0 + disks[k].x * (b.L - 30.0) / b.L;
+  const physics::ElasticModel el;
+  md::Engine wide(b.L, 1.0, 1.0, el, disks), narrow(b.L, 1.0, 1.0, el, disks);
+  narrow.set_min_cell_width(1.0);
+  narrow.resync();
+  CHECK(wide.cell_width() > 5.0);
+  CHECK(narrow.cell_width() < 1.01);
+  // To t = 1: ~6 collisions per disk of the patch (phi = 0.65 there, g2 ~ 4), so that the
+  // round-off the crossings make (each moves its disk to the present) grows by less than
+  // ~e^6 before it is compared.
+  for (int k = 0; k < 10; ++k) {
+    const double t = 0.1 * (k + 1);
+    wide.run(UINT64_MAX, t);
+    narrow.run(UINT64_MAX, t);
+    REQUIRE(wide.stats().collisions == narrow.stats().collisions);
+    REQUIRE(wide.stats().virial == Approx(narrow.stats().virial).epsilon(1e-10));
+  }
+  CHECK(wide.stats().collisions > 1000);  // nearly all of them in the patch
+  CHECK(wide.stats().cell_crossings < narrow.stats().cell_crossings / 3);
+  wide.synchronise();
+  narrow.synchronise();
+  const auto a = wide.disks(), c = narrow.disks();
+  double worst = 0;
+  for (std::size_t k = 0; k < b.n; ++k)
+    worst = std::max({worst, std::abs(a[k].x - c[k].x), std::abs(a[k].y - c[k].y)});
+  CHECK(worst < 1e-8);
+  CHECK(wide.min_separation() > 1.0 - 1e-9);
+  CHECK(std::abs(wide.energy_per_particle() - 1.0) < 1e-12);
 }
 
 TEST_CASE("md constant restitution: Haff's law in the homogeneous cooling state", "[md]") {

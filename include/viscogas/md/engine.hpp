@@ -5,12 +5,12 @@
 //     v_i' = v_i - ((1 + eps)/2) ((v_i - v_j).e) e,   v_j' = v_j + ((1 + eps)/2) ((v_i - v_j).e) e,
 // eps = eps(g_physical) from the case's collision model (physics::CollisionModel).
 //
-// Algorithm (docs/md.md): cell lists with cells at least sigma wide, stored as singly linked
-// lists (a 4-byte head per cell, a 4-byte link per disk: at N = 1e5 the data must stay
-// small to stay in the caches); one predicted event per disk, its earliest collision or cell
-// crossing, in the O(1) calendar queue of Paul, J. Comput. Phys. 221, 615 (2007)
-// (event_calendar.hpp); a predicted collision with partner j is valid only if j's collision
-// counter is unchanged (lazy invalidation); after a cell crossing the disk keeps its
+// Algorithm (docs/md.md): cell lists with cells at least sigma wide (wider in dilute gases,
+// cell_width_rule), stored as singly linked lists (a 4-byte head per cell, a 4-byte link per
+// disk: at N = 1e5 the data must stay small to stay in the caches); one predicted event per disk,
+// its earliest collision or cell crossing, in the O(1) calendar queue of Paul, J. Comput. Phys.
+// 221, 615 (2007) (event_calendar.hpp); a predicted collision with partner j is valid only if j's
+// collision counter is unchanged (lazy invalidation); after a cell crossing the disk keeps its
 // predicted collision and looks only at the three cells that came into its 3x3
 // neighbourhood (Rapaport, "The Art of Molecular Dynamics Simulation", ch. 14); after a
 // collision both disks are predicted in one pass over their two neighbourhoods
@@ -129,6 +129,13 @@ class Engine {
   double box_side() const { return L_; }
   // Heap memory held by the engine (disks, events, counters, cell lists, heap).
   std::size_t memory_bytes() const;
+  // The cells: width (at least sigma, wider in dilute gases: cell_width_rule) and number per
+  // side of the box.
+  double cell_width() const { return cell_; }
+  int cells_per_side() const { return m_; }
+  // Cells at least w wide from the next resync() on, instead of cell_width_rule's (0: the
+  // rule again). The trajectory is the same up to round-off (tests compare widths with it).
+  void set_min_cell_width(double w) { min_cell_width_ = w; }
 
  private:
   // One disk as the engine keeps it: 64 bytes, one cache line, so that an event touches
@@ -142,7 +149,10 @@ class Engine {
     std::int32_t partner;         // predicted collision partner, -1 if none
     std::uint32_t partner_count;  // the partner's count when it was predicted
   };
-  // No more non-overlapping disk centres fit in a cell (narrower than sqrt(2) sigma).
+  // No more non-overlapping disk centres fit in a cell narrower than sqrt(2) sigma: the
+  // candidate arrays on the stack hold this many per cell. Wider cells (dilute gases) hold
+  // up to cell_capacity_, and a neighbourhood with more candidates than the stack arrays
+  // takes the slower path through crowded_.
   static constexpr int kCellCapacity = 4;
 
   void load(const std::vector<Disk>& disks, const std::vector<std::uint64_t>& counts);
@@ -151,9 +161,14 @@ class Engine {
   void predict(int i);
   void predict_after_crossing(int i, int dx, int dy);
   void predict_pair(int i, int j);  // predict(i), then predict(j), after they collided
+  void predict_crowded_pair(int i, int j);
   // `interior`: disk i is away_from_edges(1), so no separation needs periodic wrapping.
   void scan_cells(int i, const int* cells, int ncells, double xi, double yi, bool interior,
                   Particle& best) const;
+  void scan_crowded_cells(int i, const int* cells, int ncells, double xi, double yi, bool interior,
+                          Particle& best) const;
+  void test_candidates(int i, const int* cand, int n, double xi, double yi, bool interior,
+                       Particle& best) const;
   static void pair_test(const Particle& a, const Particle& b, int j, double rx, double ry,
                         double s2, double now, Particle& best);
   void wall_distances(const Particle& a, double& rx, double& ry) const;
@@ -196,13 +211,16 @@ class Engine {
 
   double L_, sigma_, mass_;
   const physics::CollisionModel& model_;
-  std::vector<Particle> p_;  // in cell order as of the last resync()
-  std::vector<int> id_;      // id of p_[k]
-  int m_;                    // cells per side
-  double cell_;
-  std::vector<std::int32_t> head_;  // row by row: first disk of cell(cell_index(cx, cy)), -1
-  std::vector<std::int32_t> next_;  // next disk in the same cell, -1
-  std::array<int, 9> around_{};     // index offsets of the 3x3 cells around one, row by row
+  std::vector<Particle> p_;            // in cell order as of the last resync()
+  std::vector<int> id_;                // id of p_[k]
+  int m_;                              // cells per side
+  double cell_;                        // their width
+  double min_cell_width_ = 0.0;        // set_min_cell_width (0: cell_width_rule)
+  int cell_capacity_ = kCellCapacity;  // most disk centres a cell can hold without overlaps
+  mutable std::vector<int> crowded_;   // candidates of a crowded neighbourhood
+  std::vector<std::int32_t> head_;     // row by row: first disk of cell(cell_index(cx, cy)), -1
+  std::vector<std::int32_t> next_;     // next disk in the same cell, -1
+  std::array<int, 9> around_{};        // index offsets of the 3x3 cells around one, row by row
   // For predict_pair: the cells around two adjacent cells, as offsets from the first, with
   // bit 0 set if around the first, bit 1 if around the second; by step (dcy + 1) * 3 + dcx + 1.
   struct Union {
@@ -223,6 +241,12 @@ class Engine {
   double heat_kx_ = 0.0, heat_ky_ = 0.0;  // sum_i v_i e_i (physical), if heat_.interval > 0
   std::vector<double> heat_samples_;      // not yet taken
 };
+
+// The narrowest cells the engine uses in a gas of `number_density` disks per unit area:
+// sigma wide in dense gases (phi = 0.2: measured fastest, docs/md.md), wider in dilute ones,
+// where sigma-wide cells would make a disk cross many cells per free path (crossings per
+// collision grow as 1/phi) and the cell array outgrow the disks (docs/md.md, "Dilute gases").
+double cell_width_rule(double sigma, double number_density);
 
 // Initial state of physics.md section 7: a square lattice filling the box (melted by the
 // dynamics), Maxwellian velocities with total momentum exactly zero and E = T0 exactly.
