@@ -408,6 +408,7 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
   j["status"] = status;
   j["N"] = n;
   j["box_side_sigma"] = L;
+  j["cells"] = {{"per_side", e.cells_per_side()}, {"width_sigma", e.cell_width() / gas.sigma}};
   j["final"] = {{"collisions_per_particle", e.collisions_per_particle()},
                 {"time", e.physical_time()},
                 {"E_over_E0", e.energy_per_particle() / gas.T0},

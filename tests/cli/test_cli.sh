@@ -74,6 +74,7 @@ grep -q '"exact": true' "$tmp/h/summary.json" || { echo "FAIL: summary.json lack
 # A run that ends before some of output.snapshots completes, warns, and lists them.
 expect 0 "the run ended at C = 20 collisions per particle, before the snapshots at C = 200, 800, 2000 (output.snapshots); not taken" -- "$bin" run md-quick --set gas.N=1000 --set md.end.value=20.0 --out "$tmp/m2"
 grep -q '"snapshots_not_reached": \[' "$tmp/m2/summary.json" || { echo "FAIL: md summary.json lacks snapshots_not_reached"; fail=1; }
+grep -q '"per_side": 62,' "$tmp/m2/summary.json" || { echo "FAIL: md summary.json lacks the cells (62 per side at N = 1000, phi = 0.2)"; fail=1; }
 expect 0 "before the snapshots at C = 200, 800, 7500, 20000, 70000" -- "$bin" run prl2004-hd $h --set hydro.end.value=30 --out "$tmp/h2"
 expect 0 "" -- "$bin" run md-quick --quiet --set gas.N=1000 --set md.end.value=20.0 --set md.checkpoint_interval=10.0 --out "$tmp/m"
 cp "$tmp/m/summary.json" "$tmp/m.summary"
