@@ -355,7 +355,8 @@ int bench_md_spread(const std::string& checkpoint_dir, std::size_t n) {
 }
 
 int bench_md(bool quick, const std::string& checkpoint_dir, int repeat,
-             const std::vector<std::size_t>& sizes, double phi) {
+             const std::vector<std::size_t>& sizes, double phi,
+             const std::vector<double>& cell_widths) {
   fmt::print("viscogas {} bench md: hard disks, one core\n", version());
   fmt::print("memory before: {}\n", memory_latency());
   const int chunks = quick ? 2 : 10;
@@ -376,18 +377,28 @@ int bench_md(bool quick, const std::string& checkpoint_dir, int repeat,
   fmt::print("homogeneous gas, phi = {}, after 10 collisions per particle melting the lattice\n",
              phi);
   for (const std::size_t n : ns)  // (cells wider than sigma in dilute gases: cell_width_rule)
-    fmt::print("  N = {}: cells {:.3g} sigma wide\n", n,
+    fmt::print("  N = {}: the engine's cells {:.3g} sigma wide\n", n,
                melted_gas(gas, *bench_models()[0], n, 1, 0).cell_width());
   std::vector<Config> configs;
+  std::vector<std::string> labels;
+  // The rule's cells (width 0), or each of cell_widths (set_min_cell_width: at least sigma).
+  const std::vector<double> widths = cell_widths.empty() ? std::vector<double>{0.0} : cell_widths;
   for (const std::size_t n : ns) {
     for (const physics::CollisionModel* m : bench_models()) {
-      configs.push_back({n, m->name(), [&gas, m, n, chunks] {
-                           auto e = melted_gas(gas, *m, n);
-                           return measure({&e, 1}, chunks);
-                         }});
+      for (const double w : widths) {
+        configs.push_back({n, m->name(), [&gas, m, n, chunks, w] {
+                             auto e = melted_gas(gas, *m, n);
+                             if (w > 0) {
+                               e.set_min_cell_width(w);
+                               e.resync();
+                             }
+                             return measure({&e, 1}, chunks);
+                           }});
+        labels.push_back(w > 0 ? fmt::format("cells >= {:g} sigma", w) : "");
+      }
     }
   }
-  measure_all(configs, repeat);
+  measure_all(configs, repeat, cell_widths.empty() ? std::vector<std::string>{} : labels);
   fmt::print("target (issue 4): 1.5e6 collisions/s at N = 1e5, at most 256 bytes per particle\n");
   return 0;
 }

@@ -75,6 +75,13 @@ int main(int argc, char** argv) {
                    "md: packing fraction of the homogeneous gas (default 0.2; below ~0.13 the "
                    "cells are wider than sigma, docs/md.md \"Dilute gases\")")
       ->check(CLI::Range(1e-4, 0.5));
+  std::vector<double> bench_cell_widths;
+  bench
+      ->add_option("--cell-widths", bench_cell_widths,
+                   "md: measure the homogeneous gas with cells at least this wide, in sigma, "
+                   "e.g. 1,2,4 (default: the engine's rule)")
+      ->delimiter(',')
+      ->check(CLI::Range(1.0, 1e4));
   int bench_split = 0;  // 0: not given
   bench
       ->add_option("--split", bench_split,
@@ -141,11 +148,11 @@ int main(int argc, char** argv) {
         fmt::print(stderr, "viscogas: --split and --visits are options of bench md\n");
         return 2;
       }
-      if (bench_phi != 0.0 &&
+      if ((bench_phi != 0.0 || !bench_cell_widths.empty()) &&
           (bench_what != "md" || !bench_checkpoint.empty() || bench_split != 0 || bench_spread)) {
         fmt::print(stderr,
-                   "viscogas: --phi is an option of bench md's homogeneous gas (not with "
-                   "--checkpoint, --split or --spread)\n");
+                   "viscogas: --phi and --cell-widths are options of bench md's homogeneous gas "
+                   "(not with --checkpoint, --split or --spread)\n");
         return 2;
       }
       if (bench_what != "md" && bench_spread) {
@@ -191,7 +198,7 @@ int main(int argc, char** argv) {
       return bench_what == "md"
                  ? viscogas::app::bench_md(bench_quick, bench_checkpoint,
                                            bench_repeat ? bench_repeat : 1, bench_sizes,
-                                           bench_phi != 0.0 ? bench_phi : 0.2)
+                                           bench_phi != 0.0 ? bench_phi : 0.2, bench_cell_widths)
                  : viscogas::app::bench_hydro(bench_quick);
     } else if (app.got_subcommand("keys")) {
       fmt::print("{}", viscogas::cases::schema_markdown(viscogas::cases::case_schema()));

@@ -187,8 +187,9 @@ expect 2 "options of bench md" -- "$bin" bench work-precision --quick --sizes 50
 expect 0 "    2000   viscoelastic" -- "$bin" bench md --quick --sizes 500,2000
 expect 2 "not --checkpoint" -- "$bin" bench md --quick --sizes 500 --checkpoint "$tmp/m"
 # A dilute gas: cells wider than sigma (docs/md.md, "Dilute gases").
-expect 0 "N = 2000: cells 5.66 sigma wide" -- "$bin" bench md --quick --sizes 2000 --phi 0.01
-expect 2 "--phi is an option of bench md's homogeneous gas" -- "$bin" bench md --phi 0.01 --checkpoint "$tmp/m"
+expect 0 "N = 2000: the engine's cells 5.66 sigma wide" -- "$bin" bench md --quick --sizes 2000 --phi 0.01
+expect 0 "cells >= 8 sigma" -- "$bin" bench md --quick --sizes 2000 --phi 0.01 --cell-widths 1,8
+expect 2 "--phi and --cell-widths are options of bench md's homogeneous gas" -- "$bin" bench md --phi 0.01 --checkpoint "$tmp/m"
 expect 2 "" -- "$bin" bench md --sizes 50
 expect 2 "" -- "$bin" bench md --repeat 0
 # The ceiling of a sector engine: one box against separate boxes stepped in turns.

@@ -15,9 +15,11 @@ inline const std::vector<std::size_t> kBenchMdSizes{10000, 100000};
 // Homogeneous gas at N = each of `sizes` (none given: kBenchMdSizes); with a checkpoint
 // directory (of a `viscogas run` of an md case) instead, the speed from that state on (e.g.
 // the paper run's vortex phase). repeat: measurements of each configuration (taking turns);
-// best, median and worst printed. phi: the homogeneous gas's packing fraction.
+// best, median and worst printed. phi: the homogeneous gas's packing fraction; cell_widths:
+// each measured with cells at least that wide (in sigma; none: md::cell_width_rule's).
 int bench_md(bool quick, const std::string& checkpoint_dir = "", int repeat = 1,
-             const std::vector<std::size_t>& sizes = {}, double phi = 0.2);
+             const std::vector<std::size_t>& sizes = {}, double phi = 0.2,
+             const std::vector<double>& cell_widths = {});
 // The ceiling of a sector engine (docs/md-performance-log.md, sixteenth session): the homogeneous
 // gas of N disks (each of `sizes`, default 1e5) in one box, against `split` boxes of N / split
 // disks stepped in turns, each of `visits` collisions per box per turn; rates and their ratios.
