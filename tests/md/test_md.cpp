@@ -147,7 +147,7 @@ TEST_CASE("md dilute gas: wide cells; collision frequency and pressure against E
 
 TEST_CASE("md: the cell width changes the trajectory only by round-off, crowded cells included",
           "[md]") {
-  // A dilute box (phi = 0.01, cells 5.6 sigma wide, each can hold 48 centres) with a dense
+  // A dilute box (phi = 0.01, cells 5.7 sigma wide, each can hold 49 centres) with a dense
   // patch: 400 disks on a square lattice of spacing 1.1 sigma in one corner, ~25 to a cell,
   // so that most predictions there see more candidates than the stack arrays hold and take
   // the crowded path (scan_crowded_cells, predict_crowded_pair). The same run with cells
@@ -167,9 +167,9 @@ TEST_CASE("md: the cell width changes the trajectory only by round-off, crowded 
   narrow.resync();
   CHECK(wide.cell_width() > 5.0);
   CHECK(narrow.cell_width() < 1.01);
-  // To t = 1: ~6 collisions per disk of the patch (phi = 0.65 there, g2 ~ 4), so that the
-  // round-off the crossings make (each moves its disk to the present) grows by less than
-  // ~e^6 before it is compared.
+  // To t = 1: ~10 collisions per disk of the patch (phi = 0.65 there at the start), short
+  // enough that the round-off the crossings make (each moves its disk to the present) stays
+  // far below what is compared.
   for (int k = 0; k < 10; ++k) {
     const double t = 0.1 * (k + 1);
     wide.run(UINT64_MAX, t);
