@@ -37,6 +37,21 @@ class DecayFit {
  private:
   double sw_ = 0, sx_ = 0, sy_ = 0, sxx_ = 0, sxy_ = 0;
 };
+// An elastic box's collision frequency omega and virial pressure P / (n T) over 300
+// collisions per particle, after 50 melting the lattice; T at the end.
+struct ElasticRates {
+  double omega, compressibility, T;
+};
+ElasticRates elastic_rates(md::Engine& e, const Box& b) {
+  e.run(50 * b.n / 2);
+  const double t0 = e.physical_time(), v0 = e.stats().virial;
+  const auto c0 = e.stats().collisions;
+  e.run(300 * b.n / 2);
+  const double dt = e.physical_time() - t0, T = e.energy_per_particle(), n = b.n / (b.L * b.L);
+  const double omega = 2.0 * static_cast<double>(e.stats().collisions - c0) / b.n / dt;
+  const double p = n * T + (e.stats().virial - v0) / (2.0 * b.L * b.L * dt);
+  return {omega, p / (n * T), T};
+}
 }  // namespace
 
 TEST_CASE("md elastic gas: collision frequency and virial pressure against Enskog theory", "[md]") {
@@ -47,17 +62,11 @@ TEST_CASE("md elastic gas: collision frequency and virial pressure against Ensko
   const Box b(4000);
   const physics::ElasticModel el;
   auto e = b.engine(el);
-  e.run(50 * b.n / 2);
-  const double t0 = e.physical_time(), v0 = e.stats().virial;
-  const auto c0 = e.stats().collisions;
-  e.run(300 * b.n / 2);
-  const double dt = e.physical_time() - t0, T = e.energy_per_particle(), n = b.n / (b.L * b.L);
-  const double omega = 2.0 * static_cast<double>(e.stats().collisions - c0) / b.n / dt;
-  const double p = n * T + (e.stats().virial - v0) / (2.0 * b.L * b.L * dt);
-  CHECK_THAT(omega, WithinRel(b.gas.collision_frequency(T), 0.01));
-  CHECK_THAT(p / (n * T), WithinRel(b.gas.compressibility(1.0), 0.01));
+  const auto r = elastic_rates(e, b);
+  CHECK_THAT(r.omega, WithinRel(b.gas.collision_frequency(r.T), 0.01));
+  CHECK_THAT(r.compressibility, WithinRel(b.gas.compressibility(1.0), 0.01));
   // Elastic: energy conserved to round-off (~1e-16 per collision, 6.9e5 collisions).
-  CHECK(std::abs(T - 1.0) < 1e-11);
+  CHECK(std::abs(r.T - 1.0) < 1e-11);
 }
 
 TEST_CASE("md: momentum conserved, no overlaps, energy never increases", "[md]") {
@@ -129,16 +138,10 @@ TEST_CASE("md dilute gas: wide cells; collision frequency and pressure against E
   auto e = b.engine(el);
   CHECK(e.cell_width() > 5.0);
   CHECK(e.cell_width() < 6.0);
-  e.run(50 * b.n / 2);
-  const double t0 = e.physical_time(), v0 = e.stats().virial;
-  const auto c0 = e.stats().collisions;
-  e.run(300 * b.n / 2);
-  const double dt = e.physical_time() - t0, T = e.energy_per_particle(), n = b.n / (b.L * b.L);
-  const double omega = 2.0 * static_cast<double>(e.stats().collisions - c0) / b.n / dt;
-  const double p = n * T + (e.stats().virial - v0) / (2.0 * b.L * b.L * dt);
-  CHECK_THAT(omega, WithinRel(b.gas.collision_frequency(T), 0.01));
-  CHECK_THAT(p / (n * T), WithinRel(b.gas.compressibility(1.0), 0.01));
-  CHECK(std::abs(T - 1.0) < 1e-11);
+  const auto r = elastic_rates(e, b);
+  CHECK_THAT(r.omega, WithinRel(b.gas.collision_frequency(r.T), 0.01));
+  CHECK_THAT(r.compressibility, WithinRel(b.gas.compressibility(1.0), 0.01));
+  CHECK(std::abs(r.T - 1.0) < 1e-11);
   // Crossings per collision: ~12 with these cells, against ~70 with sigma-wide ones.
   CHECK(static_cast<double>(e.stats().cell_crossings) / e.stats().collisions < 20.0);
   e.synchronise();
