@@ -28,29 +28,14 @@ import pathlib
 import sys
 import tomllib
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-
-def text(attr):
-    return attr.decode() if isinstance(attr, bytes) else str(attr)
-
-
-def open_run(path, module, tool="compare_md_hydro"):
-    """results.h5 of a run of `module`, or an exit naming `tool` (also for the scripts
-    that import this: compare_modes.py, md_transport.py)."""
-    h5path = pathlib.Path(path) / "results.h5"
-    if not h5path.exists():
-        sys.exit(f"{tool}: {h5path} not found (was output.hdf5 = false?)")
-    f = h5py.File(h5path, "r")
-    got = text(f.attrs.get("module", "?"))
-    if got != module:
-        sys.exit(f"{tool}: {h5path} holds a run of the {got} module, not {module}")
-    return f
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from results_h5 import open_run, text  # noqa: E402
 
 
 def gas_keys(f):
@@ -74,7 +59,8 @@ def main():
     args = ap.parse_args()
     png = args.png or args.hydro_dir.parent / "compare-md-hydro.png"
     out_json = args.json or args.hydro_dir.parent / "compare-md-hydro.json"
-    md, hd = open_run(args.md_dir, "md"), open_run(args.hydro_dir, "hydro")
+    md, hd = (open_run(args.md_dir, "md", "compare_md_hydro"),
+              open_run(args.hydro_dir, "hydro", "compare_md_hydro"))
     km, kh = gas_keys(md), gas_keys(hd)
     differ = sorted(k for k in set(km) | set(kh) if km.get(k) != kh.get(k))
     if differ:

@@ -28,7 +28,8 @@ import tomllib
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from compare_md_hydro import gas_keys, open_run, text  # noqa: E402
+from compare_md_hydro import gas_keys  # noqa: E402
+from results_h5 import open_run, text  # noqa: E402
 
 import matplotlib  # noqa: E402
 

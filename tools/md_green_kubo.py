@@ -52,7 +52,7 @@ import tomllib
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from compare_md_hydro import open_run, text  # noqa: E402
+from results_h5 import open_run, text  # noqa: E402
 from md_transport import henderson_g2, heat_capacity_p, sound_speed, theory  # noqa: E402
 
 

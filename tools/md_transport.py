@@ -66,7 +66,7 @@ import numpy as np
 from scipy.optimize import curve_fit
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from compare_md_hydro import open_run, text  # noqa: E402
+from results_h5 import open_run, text  # noqa: E402
 
 KINDS = {"shear_mode": "eta", "heat_mode": "kappa"}
 # Boltzmann's eta and kappa of elastic hard disks over the first Sonine approximation, converged

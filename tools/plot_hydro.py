@@ -13,30 +13,22 @@ usage: /usr/bin/python3 tools/plot_hydro.py OUT_DIR
 import pathlib
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-
-def text(attr):
-    return attr.decode() if isinstance(attr, bytes) else str(attr)
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from results_h5 import open_run, text  # noqa: E402
 
 
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     out = pathlib.Path(sys.argv[1])
-    h5path = out / "results.h5"
-    if not h5path.exists():
-        sys.exit(f"plot_hydro: {h5path} not found (was output.hdf5 = false?)")
     made = []
-    with h5py.File(h5path, "r") as f:
-        module = text(f.attrs.get("module", "?"))
-        if module != "hydro":
-            sys.exit(f"plot_hydro: {h5path} holds a run of the {module} module: use tools/plot_{module}.py")
+    with open_run(out, "hydro", "plot_hydro", plot_hint=True) as f:
         case = text(f.attrs["case"])
         s = f["series"]
         C, tau = s["collisions"][:], s["tau"][:]

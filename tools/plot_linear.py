@@ -10,17 +10,14 @@ import argparse
 import pathlib
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-
-def text(attr):
-    """HDF5 fixed-length string attributes arrive as bytes."""
-    return attr.decode() if isinstance(attr, bytes) else str(attr)
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from results_h5 import open_run, text  # noqa: E402
 
 
 def main():
@@ -28,13 +25,7 @@ def main():
     ap.add_argument("out_dir", type=pathlib.Path)
     ap.add_argument("--png", type=pathlib.Path, default=None)
     args = ap.parse_args()
-    h5path = args.out_dir / "results.h5"
-    if not h5path.exists():
-        sys.exit(f"plot_linear: {h5path} not found (was output.hdf5 = false?)")
-    with h5py.File(h5path, "r") as f:
-        module = text(f.attrs.get("module", "?"))
-        if module != "linear":
-            sys.exit(f"plot_linear: {h5path} holds a run of the {module} module: use tools/plot_{module}.py")
+    with open_run(args.out_dir, "linear", "plot_linear", plot_hint=True) as f:
         system = text(f.attrs["system"])
         kperp = f.attrs["k_perp_star"]
         case = text(f.attrs["case"])

@@ -14,16 +14,14 @@ usage: /usr/bin/python3 tools/plot_md.py OUT_DIR
 import pathlib
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-
-def text(attr):
-    return attr.decode() if isinstance(attr, bytes) else str(attr)
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from results_h5 import open_run, text  # noqa: E402
 
 
 def second_order(C, delta):
@@ -42,14 +40,8 @@ def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     out = pathlib.Path(sys.argv[1])
-    h5path = out / "results.h5"
-    if not h5path.exists():
-        sys.exit(f"plot_md: {h5path} not found (was output.hdf5 = false?)")
     made = []
-    with h5py.File(h5path, "r") as f:
-        module = text(f.attrs.get("module", "?"))
-        if module != "md":
-            sys.exit(f"plot_md: {h5path} holds a run of the {module} module: use tools/plot_{module}.py")
+    with open_run(out, "md", "plot_md", plot_hint=True) as f:
         case, model = text(f.attrs["case"]), text(f.attrs["collision_model"])
         L = float(f.attrs["box_side_sigma"])
         snaps = [f["snapshots"][k] for k in sorted(f["snapshots"])]

@@ -108,6 +108,7 @@ expect 0 "$tmp/h/fig2-energy.png" -- /usr/bin/python3 "$tools/plot_hydro.py" "$t
 expect 0 ".png" -- /usr/bin/python3 "$tools/plot_linear.py" "$tmp/r"
 expect 1 "holds a run of the md module: use tools/plot_md.py" -- /usr/bin/python3 "$tools/plot_hydro.py" "$tmp/m"
 expect 1 "holds a run of the hydro module: use tools/plot_hydro.py" -- /usr/bin/python3 "$tools/plot_linear.py" "$tmp/h"
+expect 1 "plot_md: $tmp/results.h5 not found (was output.hdf5 = false?)" -- /usr/bin/python3 "$tools/plot_md.py" "$tmp"
 # MD against hydro at equal physical time: runs of the same gas, or a refusal naming what differs.
 expect 0 "" -- "$bin" run prl2004-hd --quiet --set gas.N=1000 --set hydro.nx=8 --set hydro.ny=8 --set hydro.end.value=20 --out "$tmp/h8"
 expect 0 "md: E/E_HCS(t) peaks at" -- /usr/bin/python3 "$tools/compare_md_hydro.py" "$tmp/m" "$tmp/h8" --png "$tmp/cmp.png" --json "$tmp/cmp.json"
