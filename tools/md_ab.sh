@@ -43,7 +43,9 @@ a=$1 b=$2
 core=$(($(nproc) - 1))
 work=$(mktemp -d)
 pids=()
-trap 'for p in "${pids[@]}"; do kill -CONT "$p" 2>/dev/null; kill "$p" 2>/dev/null; done; rm -rf "$work"' EXIT
+# On exit: ends any bench still there, removes the work directory ("|| true": a kill of a bench
+# that has ended fails, and under set -e that would end the trap before the rm).
+trap 'for p in "${pids[@]}"; do kill -CONT "$p" 2>/dev/null || true; kill "$p" 2>/dev/null || true; done; rm -rf "$work"' EXIT
 args=(bench md --repeat "$repeat")
 if [ -n "$checkpoint" ]; then args+=(--checkpoint "$checkpoint"); else args+=(--sizes "$sizes"); fi
 

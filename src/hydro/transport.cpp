@@ -6,7 +6,7 @@ namespace viscogas::hydro {
 
 Transport::Transport(const physics::Gas& gas, const physics::CollisionModel& model,
                      TransportParams p)
-    : gas_(gas), model_(model), p_(p), g2h_(gas.g2()), beta_(std::pow(2.0, 0.9) * p.q0) {
+    : gas_(gas), p_(p), g2h_(gas.g2()), beta_(std::pow(2.0, 0.9) * p.q0) {
   viscoelastic_ = dynamic_cast<const physics::ViscoelasticModel*>(&model) != nullptr;
   cools_ = dynamic_cast<const physics::ElasticModel*>(&model) == nullptr;
   if (const auto* c = dynamic_cast<const physics::ConstantModel*>(&model)) eps0_ = c->eps0();

@@ -78,7 +78,6 @@ class Transport {
 
  private:
   physics::Gas gas_;
-  const physics::CollisionModel& model_;
   TransportParams p_;
   double g2h_, beta_, eps0_ = 1.0, c1_ = 0.0;
   bool viscoelastic_, cools_;
