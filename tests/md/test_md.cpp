@@ -37,12 +37,10 @@ class DecayFit {
  private:
   double sw_ = 0, sx_ = 0, sy_ = 0, sxx_ = 0, sxy_ = 0;
 };
-// An elastic box's collision frequency omega and virial pressure P / (n T) over 300
-// collisions per particle, after 50 melting the lattice; T at the end.
-struct ElasticRates {
-  double omega, compressibility, T;
-};
-ElasticRates elastic_rates(md::Engine& e, const Box& b) {
+// An elastic box's collision frequency omega and virial pressure P / (n T), measured over 300
+// collisions per particle after 50 melting the lattice, against Enskog theory (physics.md
+// section 1) to 1%; and the energy, conserved to round-off (~1e-16 per collision).
+void check_elastic_rates(md::Engine& e, const Box& b) {
   e.run(50 * b.n / 2);
   const double t0 = e.physical_time(), v0 = e.stats().virial;
   const auto c0 = e.stats().collisions;
@@ -50,7 +48,9 @@ ElasticRates elastic_rates(md::Engine& e, const Box& b) {
   const double dt = e.physical_time() - t0, T = e.energy_per_particle(), n = b.n / (b.L * b.L);
   const double omega = 2.0 * static_cast<double>(e.stats().collisions - c0) / b.n / dt;
   const double p = n * T + (e.stats().virial - v0) / (2.0 * b.L * b.L * dt);
-  return {omega, p / (n * T), T};
+  CHECK_THAT(omega, WithinRel(b.gas.collision_frequency(T), 0.01));
+  CHECK_THAT(p / (n * T), WithinRel(b.gas.compressibility(1.0), 0.01));
+  CHECK(std::abs(T - 1.0) < 1e-11);
 }
 }  // namespace
 
@@ -62,11 +62,7 @@ TEST_CASE("md elastic gas: collision frequency and virial pressure against Ensko
   const Box b(4000);
   const physics::ElasticModel el;
   auto e = b.engine(el);
-  const auto r = elastic_rates(e, b);
-  CHECK_THAT(r.omega, WithinRel(b.gas.collision_frequency(r.T), 0.01));
-  CHECK_THAT(r.compressibility, WithinRel(b.gas.compressibility(1.0), 0.01));
-  // Elastic: energy conserved to round-off (~1e-16 per collision, 6.9e5 collisions).
-  CHECK(std::abs(r.T - 1.0) < 1e-11);
+  check_elastic_rates(e, b);  // 6.9e5 collisions
 }
 
 TEST_CASE("md: momentum conserved, no overlaps, energy never increases", "[md]") {
@@ -138,10 +134,7 @@ TEST_CASE("md dilute gas: wide cells; collision frequency and pressure against E
   auto e = b.engine(el);
   CHECK(e.cell_width() > 5.0);
   CHECK(e.cell_width() < 6.0);
-  const auto r = elastic_rates(e, b);
-  CHECK_THAT(r.omega, WithinRel(b.gas.collision_frequency(r.T), 0.01));
-  CHECK_THAT(r.compressibility, WithinRel(b.gas.compressibility(1.0), 0.01));
-  CHECK(std::abs(r.T - 1.0) < 1e-11);
+  check_elastic_rates(e, b);
   // Crossings per collision: ~12 with these cells, against ~70 with sigma-wide ones.
   CHECK(static_cast<double>(e.stats().cell_crossings) / e.stats().collisions < 20.0);
   e.synchronise();
