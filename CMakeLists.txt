@@ -40,6 +40,14 @@ add_custom_target(viscogas_version
 # Designated initializers (the case schema) leave fields at their defaults on purpose.
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 
+# Run-time checks of the whole build (tools/sanitize.sh): e.g. -DVISCOGAS_SANITIZE=address,undefined.
+# Every finding aborts the run, so a test that trips one fails.
+set(VISCOGAS_SANITIZE "" CACHE STRING "GCC sanitizers for every target (comma-separated), empty for none")
+if(VISCOGAS_SANITIZE)
+  add_compile_options(-fsanitize=${VISCOGAS_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${VISCOGAS_SANITIZE})
+endif()
+
 function(viscogas_library name)
   add_library(viscogas_${name} ${ARGN})
   target_include_directories(viscogas_${name} PUBLIC ${CMAKE_SOURCE_DIR}/include)

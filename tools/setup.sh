@@ -3,6 +3,7 @@
 # and builds the project in build/ (Release). Idempotent and quiet when all is there.
 #   tools/setup.sh            install + configure + build
 #   BUILD_DIR=... tools/setup.sh
+#   VISCOGAS_BUILD_TYPE=RelWithDebInfo VISCOGAS_SANITIZE=address BUILD_DIR=... tools/setup.sh
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$root/build}"
@@ -24,8 +25,11 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null 2>&1
 fi
 
-if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+# tools/sanitize.sh configures its own build directory through these two.
+config=(-DCMAKE_BUILD_TYPE="${VISCOGAS_BUILD_TYPE:-Release}")
+[ -n "${VISCOGAS_SANITIZE:-}" ] && config+=(-DVISCOGAS_SANITIZE="$VISCOGAS_SANITIZE")
+if [ ! -f "$build/CMakeCache.txt" ] || [ -n "${VISCOGAS_SANITIZE:-}" ]; then
+  cmake -S "$root" -B "$build" "${config[@]}" >/dev/null
 fi
 cmake --build "$build" -j "$(nproc)" -- --no-print-directory >/dev/null || {
   # Show the compiler's complaint in full on failure.

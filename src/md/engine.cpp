@@ -19,7 +19,7 @@ constexpr double kEventsPerBucket = 2.0;
 }  // namespace
 
 Engine::Engine(double box_side, double sigma, double mass, const physics::CollisionModel& model,
-               std::vector<Disk> disks)
+               const std::vector<Disk>& disks)
     : L_(box_side), sigma_(sigma), mass_(mass), model_(model) {
   load(disks, std::vector<std::uint64_t>(disks.size(), 0));
   energy_ref_ = 0.5 * scaled_energy_sum() / p_.size();

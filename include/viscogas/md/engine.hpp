@@ -88,7 +88,7 @@ enum class RunStop {
 class Engine {
  public:
   Engine(double box_side, double sigma, double mass, const physics::CollisionModel& model,
-         std::vector<Disk> disks);
+         const std::vector<Disk>& disks);
   Engine(double box_side, double sigma, double mass, const physics::CollisionModel& model,
          const EngineState& state);
   // Brings every disk to the current time, folds the epoch clock into the physical time
