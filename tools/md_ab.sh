@@ -26,7 +26,7 @@
 #   e.g. cp build/viscogas /tmp/vg_old; (change, rebuild); tools/md_ab.sh -c /tmp/ck /tmp/vg_old build/viscogas
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/md_args.sh"
-rounds=5 slice=0.5 checkpoint= sizes=100000 repeat=2
+rounds=5 slice=0.5 checkpoint="" sizes=100000 repeat=2
 while getopts "r:s:c:n:k:" opt; do
   case $opt in
     r) rounds=$OPTARG ;;

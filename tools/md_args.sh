@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Sourced by tools/md_ab.sh and tools/md_compare.sh, which take the same arguments: two
 # builds of viscogas, and optionally (-c) the directory of an md run with a checkpoint.
 # usage: prints the calling script's header (its comment up to the first `set` line), exits 2.

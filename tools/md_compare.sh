@@ -26,6 +26,7 @@ while getopts "r:c:" opt; do
 done
 shift $((OPTIND - 1))
 check_builds md_compare "$checkpoint" "$@"
+# shellcheck disable=SC2034  # read by name: bin=${!x}
 a=$1 b=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

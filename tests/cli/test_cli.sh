@@ -54,8 +54,8 @@ expect 0 "collisions/s" -- "$bin" bench md --quick
 also "memory before: dependent loads"
 # hydro: SIGINT checkpoints a run (exit status 130, status "interrupted"), and --resume
 # continues it to the end. The signal goes once the run has started (case.toml written).
-h="--set hydro.nx=24 --set hydro.ny=24"
-"$bin" run prl2004-hd $h --out "$tmp/h" >"$tmp/h.log" 2>&1 &
+h=(--set hydro.nx=24 --set hydro.ny=24)
+"$bin" run prl2004-hd "${h[@]}" --out "$tmp/h" >"$tmp/h.log" 2>&1 &
 pid=$!
 for _ in $(seq 200); do [ -e "$tmp/h/case.toml" ] && break; sleep 0.1; done
 sleep 0.5
@@ -67,7 +67,7 @@ rc=$?
 grep -q '"status": "interrupted"' "$tmp/h/summary.json" || { echo "FAIL: summary.json not marked interrupted"; fail=1; }
 grep -q "viscogas: stop requested; the run stops at its next resumable point" "$tmp/h.log" || { echo "FAIL: the stop request was not acknowledged on stderr"; cat "$tmp/h.log"; fail=1; }
 expect 2 "different resolved case" -- "$bin" run prl2004-hd --set hydro.nx=24 --set hydro.ny=24 --set seed=2 --resume "$tmp/h"
-expect 0 "resuming at C =" -- "$bin" run prl2004-hd $h --resume "$tmp/h"
+expect 0 "resuming at C =" -- "$bin" run prl2004-hd "${h[@]}" --resume "$tmp/h"
 also "completed after"
 grep -q '"status": "completed"' "$tmp/h/summary.json" || { echo "FAIL: resumed hydro run not completed"; fail=1; }
 grep -q '"exact": true' "$tmp/h/summary.json" || { echo "FAIL: summary.json lacks resumed.exact"; fail=1; }
@@ -75,7 +75,7 @@ grep -q '"exact": true' "$tmp/h/summary.json" || { echo "FAIL: summary.json lack
 expect 0 "the run ended at C = 20 collisions per particle, before the snapshots at C = 200, 800, 2000 (output.snapshots); not taken" -- "$bin" run md-quick --set gas.N=1000 --set md.end.value=20.0 --out "$tmp/m2"
 grep -q '"snapshots_not_reached": \[' "$tmp/m2/summary.json" || { echo "FAIL: md summary.json lacks snapshots_not_reached"; fail=1; }
 grep -q '"per_side": 62,' "$tmp/m2/summary.json" || { echo "FAIL: md summary.json lacks the cells (62 per side at N = 1000, phi = 0.2)"; fail=1; }
-expect 0 "before the snapshots at C = 200, 800, 7500, 20000, 70000" -- "$bin" run prl2004-hd $h --set hydro.end.value=30 --out "$tmp/h2"
+expect 0 "before the snapshots at C = 200, 800, 7500, 20000, 70000" -- "$bin" run prl2004-hd "${h[@]}" --set hydro.end.value=30 --out "$tmp/h2"
 expect 0 "" -- "$bin" run md-quick --quiet --set gas.N=1000 --set md.end.value=20.0 --set md.checkpoint_interval=10.0 --out "$tmp/m"
 cp "$tmp/m/summary.json" "$tmp/m.summary"
 expect 0 "has completed (summary.json); nothing to resume" -- "$bin" run md-quick --set gas.N=1000 --set md.end.value=20.0 --set md.checkpoint_interval=10.0 --resume "$tmp/m"
