@@ -44,7 +44,10 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 # Every finding aborts the run, so a test that trips one fails.
 set(VISCOGAS_SANITIZE "" CACHE STRING "GCC sanitizers for every target (comma-separated), empty for none")
 if(VISCOGAS_SANITIZE)
-  add_compile_options(-fsanitize=${VISCOGAS_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # -Wno-maybe-uninitialized: with the sanitizers GCC 12 warns inside libstdc++'s <regex>
+  # (std::function in its automaton), a false positive that the plain build does not show.
+  add_compile_options(-fsanitize=${VISCOGAS_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=${VISCOGAS_SANITIZE})
 endif()
 

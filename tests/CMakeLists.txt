@@ -54,3 +54,9 @@ add_test(NAME "cli: tools/sonine_disks.py gives eta0 and kappa0 at order 1 and r
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sonine_disks.sh)
 set_tests_properties("cli: tools/sonine_disks.py gives eta0 and kappa0 at order 1 and rises with the order"
                      PROPERTIES LABELS cli)
+
+# Every case, cut short, under valgrind's memcheck (uninitialised reads and file bytes).
+add_test(NAME "memcheck: every case in cases/, cut short, and checkpoint resumptions under valgrind"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_memcheck.sh $<TARGET_FILE:viscogas>)
+set_tests_properties("memcheck: every case in cases/, cut short, and checkpoint resumptions under valgrind"
+                     PROPERTIES LABELS memcheck)

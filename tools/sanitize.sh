@@ -15,4 +15,5 @@ BUILD_DIR="$build" VISCOGAS_BUILD_TYPE=RelWithDebInfo \
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 export ASAN_OPTIONS="detect_leaks=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 cd "$build"
-ctest --output-on-failure -j "$(nproc)" "$@"
+# Without the memcheck label: valgrind cannot run a sanitized binary.
+ctest --output-on-failure -j "$(nproc)" -LE memcheck "$@"

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <fstream>
 #include <optional>
 #include <viscogas/app/interrupt.hpp>
@@ -60,10 +62,22 @@ constexpr double hydro::Diagnostics::*kRowFields[] = {&hydro::Diagnostics::tau,
                                                       &hydro::Diagnostics::density_variance,
                                                       &hydro::Diagnostics::mean_theta};
 
+// ModeAmplitudes is {int, 4 bytes of padding, 3 doubles}. Written field by field, the
+// padding as zeros: written whole, the vector put 4 uninitialised bytes per mode into the
+// file (tools/memcheck.sh). Read back whole by get_vec: the layout is the same as before.
+static_assert(sizeof(hydro::ModeAmplitudes) == 32 && offsetof(hydro::ModeAmplitudes, rho) == 8 &&
+              sizeof(hydro::ModeAmplitudes::index) == 4);
+void put_modes(std::ostream& o, const std::vector<hydro::ModeAmplitudes>& modes) {
+  put<std::uint64_t>(o, modes.size());
+  for (const auto& m : modes)
+    put<std::int32_t>(o, m.index), put<std::int32_t>(o, 0), put(o, m.rho), put(o, m.w_par),
+        put(o, m.w_perp);
+}
+
 void put_diagnostics(std::ostream& o, const hydro::Diagnostics& d) {
   for (auto field : kRowFields) put(o, d.*field);
   put(o, d.finite);
-  put_vec(o, d.modes);
+  put_modes(o, d.modes);
 }
 
 void get_diagnostics(std::istream& i, hydro::Diagnostics& d) {

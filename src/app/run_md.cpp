@@ -259,7 +259,7 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
           kind == "shear_mode" ? md::VelocityWave::kShear : md::VelocityWave::kLongitudinal,
           c.get_float("md.initial.amplitude"),
           static_cast<int>(c.get_int("md.initial.mode_index")));
-    engine = std::make_unique<md::Engine>(L, gas.sigma, gas.mass, *model, std::move(disks));
+    engine = std::make_unique<md::Engine>(L, gas.sigma, gas.mass, *model, disks);
     if (heat_interval > 0) engine->enable_heat_moment(heat_interval);
   }
   auto& e = *engine;

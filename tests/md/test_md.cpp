@@ -268,7 +268,7 @@ TEST_CASE("md elastic gas: a shear wave decays at the dense Enskog viscosity, no
   for (int seed = 1; seed <= seeds; ++seed) {
     auto disks = md::initial_disks(b.n, b.L, 1.0, 1.0, 1.0, static_cast<std::uint64_t>(seed));
     md::add_velocity_wave(disks, b.L, 1.0, 1.0, md::VelocityWave::kShear, A, 2);
-    md::Engine e(b.L, 1.0, 1.0, el, std::move(disks));
+    md::Engine e(b.L, 1.0, 1.0, el, disks);
     DecayFit fit;
     double s = 0, t_prev = 0, root_t_prev = 1;
     e.run(5 * b.n / 2);
@@ -375,7 +375,7 @@ TEST_CASE("md elastic gas: the heat mode decays at the dense Enskog heat conduct
     auto disks = md::initial_disks(b.n, b.L, 1.0, 1.0, 1.0, static_cast<std::uint64_t>(seed));
     md::add_heat_wave(disks, b.L, 1.0, A, A * b.gas.isobaric_density_response(),
                       b.gas.thermal_diffusivity(), 2);
-    md::Engine e(b.L, 1.0, 1.0, el, std::move(disks));
+    md::Engine e(b.L, 1.0, 1.0, el, disks);
     e.run(5 * b.n / 2);
     DecayFit fit;
     double first = 0;

@@ -34,7 +34,7 @@ TEST_CASE("a longitudinal wave in the elastic gas: the md follows hydro's enskog
   for (int seed = 1; seed <= seeds; ++seed) {
     auto disks = md::initial_disks(n, L, 1.0, 1.0, 1.0, static_cast<std::uint64_t>(seed));
     md::add_velocity_wave(disks, L, 1.0, 1.0, md::VelocityWave::kLongitudinal, A, 2);
-    md::Engine e(L, 1.0, 1.0, el, std::move(disks));
+    md::Engine e(L, 1.0, 1.0, el, disks);
     for (int j = 0; j < samples; ++j) {
       if (j > 0) e.run(UINT64_MAX, t_at(j));
       e.synchronise();
