@@ -3,7 +3,7 @@
 # accesses, leaks at exit) and UndefinedBehaviorSanitizer (signed overflow, bad shifts and
 # casts, misaligned or null accesses), in build-sanitize/ (RelWithDebInfo). Any finding
 # aborts the process, so the test that trips it fails, with the report in its output.
-# About 8 min to build and 8 min to test on 2 cores; not part of tools/test.sh.
+# About 10 min to build and 10 min to test on 2 cores; not part of tools/test.sh.
 #   tools/sanitize.sh              all tests
 #   tools/sanitize.sh -L md        ctest's arguments are passed on
 #   SANITIZE=undefined tools/sanitize.sh    another set (-fsanitize=...)
