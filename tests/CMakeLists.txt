@@ -59,4 +59,4 @@ set_tests_properties("cli: tools/sonine_disks.py gives eta0 and kappa0 at order 
 add_test(NAME "memcheck: every case in cases/, cut short, and checkpoint resumptions under valgrind"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_memcheck.sh $<TARGET_FILE:viscogas>)
 set_tests_properties("memcheck: every case in cases/, cut short, and checkpoint resumptions under valgrind"
-                     PROPERTIES LABELS memcheck)
+                     PROPERTIES LABELS memcheck COST 1000)  # ~90 s: started first under -j
