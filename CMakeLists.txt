@@ -46,8 +46,10 @@ set(VISCOGAS_SANITIZE "" CACHE STRING "GCC sanitizers for every target (comma-se
 if(VISCOGAS_SANITIZE)
   # -Wno-maybe-uninitialized: with the sanitizers GCC 12 warns inside libstdc++'s <regex>
   # (std::function in its automaton), a false positive that the plain build does not show.
+  # -D_GLIBCXX_ASSERTIONS: libstdc++ checks every operator[] (and front, back, ...) against
+  # the size, which AddressSanitizer misses inside a vector's capacity.
   add_compile_options(-fsanitize=${VISCOGAS_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer
-                      -Wno-maybe-uninitialized)
+                      -Wno-maybe-uninitialized -D_GLIBCXX_ASSERTIONS)
   add_link_options(-fsanitize=${VISCOGAS_SANITIZE})
 endif()
 

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The whole test suite built with GCC's AddressSanitizer (out-of-bounds and use-after-free
 # accesses, leaks at exit) and UndefinedBehaviorSanitizer (signed overflow, bad shifts and
-# casts, misaligned or null accesses), in build-sanitize/ (RelWithDebInfo). Any finding
-# aborts the process, so the test that trips it fails, with the report in its output.
+# casts, misaligned or null accesses), with libstdc++'s bounds checks (_GLIBCXX_ASSERTIONS),
+# in build-sanitize/ (RelWithDebInfo). Any finding aborts the process, so the test that
+# trips it fails, with the report in its output.
 # About 10 min to build and 10 min to test on 2 cores; not part of tools/test.sh.
 #   tools/sanitize.sh              all tests
 #   tools/sanitize.sh -L md        ctest's arguments are passed on
