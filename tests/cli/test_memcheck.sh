@@ -2,8 +2,8 @@
 # Every case in cases/, cut short, under valgrind's memcheck: reads of uninitialised
 # memory (which AddressSanitizer, tools/sanitize.sh, does not see), invalid accesses and
 # uninitialised bytes written to files. Then md and hydro runs extended from their
-# checkpoints (--resume: a checkpoint read back and written again). ~90 s on one core. Prints one line per run; exits 1 if any run had an
-# error or failed.
+# checkpoints (--resume: a checkpoint read back and written again). ~90 s on one core.
+# Prints one line per run; exits 1 if any run had a memcheck error or failed.
 # usage: test_memcheck.sh VISCOGAS_BINARY [OUT_DIR]   (default: a temporary directory,
 #        removed at the end; tools/memcheck.sh runs it on build/viscogas)
 set -euo pipefail
@@ -42,8 +42,9 @@ memcheck() {
 for c in $("$bin" list | awk '{print $1}'); do
   module=$("$bin" show "$c" | sed -n 's/^module = "\(.*\)"/\1/p')
   case $module in
-    md) set -- --set md.end.value=5
-        [ "$c" = prl2004-md ] && set -- "$@" --set gas.N=20000 ;;
+    md)
+      set -- --set md.end.value=5
+      if [ "$c" = prl2004-md ]; then set -- "$@" --set gas.N=20000; fi ;;
     hydro) set -- --set hydro.end.value=10 --set hydro.nx=16 --set hydro.ny=16 ;;
     *) set -- ;;
   esac
