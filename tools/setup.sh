@@ -28,7 +28,7 @@ fi
 # tools/sanitize.sh configures its own build directory through these two.
 config=(-DCMAKE_BUILD_TYPE="${VISCOGAS_BUILD_TYPE:-Release}")
 [ -n "${VISCOGAS_SANITIZE:-}" ] && config+=(-DVISCOGAS_SANITIZE="$VISCOGAS_SANITIZE")
-if [ ! -f "$build/CMakeCache.txt" ] || [ -n "${VISCOGAS_SANITIZE:-}" ]; then
+if [ ! -f "$build/CMakeCache.txt" ] || [ -n "${VISCOGAS_BUILD_TYPE:-}${VISCOGAS_SANITIZE:-}" ]; then
   cmake -S "$root" -B "$build" "${config[@]}" >/dev/null
 fi
 cmake --build "$build" -j "$(nproc)" -- --no-print-directory >/dev/null || {
