@@ -31,15 +31,21 @@ accurate than the run: for a chaotic run (prl2004-hd past the first few hundred
 collisions) two tolerances give two trajectories, and the differences measure the chaos.
 
 A value whose directory holds a completed run is not run again; one holding a checkpoint of
-an interrupted hydro run is resumed (Ctrl-C stops the running one with a checkpoint).
+an interrupted hydro run is resumed (Ctrl-C stops the running ones with their checkpoints).
+
+--jobs J runs up to J values at once, one core each (their progress lines on stderr then
+carry the value). The results are the same whatever J is; the wall times are not: runs
+side by side share the machine's memory and caches (convergence.json records J).
 
 usage: /usr/bin/python3 tools/convergence.py CASE OUT_DIR --vary KEY=V1,V2,...
-           [--reference V] [--floor F] [--set KEY=VALUE ...] [--viscogas PATH] [--quiet]
+           [--reference V] [--floor F] [--set KEY=VALUE ...] [--jobs J] [--viscogas PATH]
+           [--quiet]
 """
 import argparse
 import json
 import math
 import pathlib
+import subprocess
 import sys
 import tomllib
 
@@ -49,8 +55,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from case_runs import run_case  # noqa: E402
+from case_runs import run_cases  # noqa: E402
 
+MD_REFUSED = ("convergence: module md has no tolerance to vary "
+              "(for md, tools/md_ensemble.py measures the scatter over seeds)")
 HYDRO_QUANTITIES = ["E_over_E_HCS", "E_over_E0", "T_h_over_T0", "density_variance", "tau",
                     "collisions", "time"]
 
@@ -82,8 +90,7 @@ def quantities(summary):
         steps = summary["integrator"]["steps"]
         evals = summary["integrator"]["rhs_evaluations"]
     else:
-        sys.exit(f"convergence: module {module} has no tolerance to vary "
-                 "(for md, tools/md_ensemble.py measures the scatter over seeds)")
+        sys.exit(MD_REFUSED)
     return q, {"steps": steps, "rhs_evaluations": evals, "wall_s": summary["wall_time_s"]}
 
 
@@ -131,26 +138,42 @@ def main():
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     ap.add_argument("--viscogas", default=str(pathlib.Path(__file__).resolve().parents[1] / "build" / "viscogas"))
     ap.add_argument("--quiet", action="store_true", help="no progress from the runs")
+    ap.add_argument("--jobs", type=int, default=1, metavar="J",
+                    help="run up to J values at once (their wall times then share the machine; "
+                    "default 1)")
     args = ap.parse_args()
+    if args.jobs < 1:
+        sys.exit("convergence: --jobs must be at least 1")
     key, values = args.vary
     if any(kv.split("=", 1)[0].strip() == key for kv in args.set):
         sys.exit(f"convergence: {key} is the varied key; do not --set it too")
     reference = args.reference if args.reference is not None else values[-1]
     if reference not in values:
         sys.exit(f"convergence: --reference {reference} is not one of the values {values}")
+    # An md case has nothing to converge: refused before anything runs.
+    sets = [a for kv in args.set + [f"{key}={values[0]}"] for a in ("--set", kv)]
+    shown = subprocess.run([args.viscogas, "show", args.case] + sets, capture_output=True,
+                           text=True)
+    if shown.returncode != 0:
+        sys.exit(shown.stderr.strip() or f"convergence: `viscogas show {args.case}` failed")
+    if tomllib.loads(shown.stdout).get("module") == "md":
+        sys.exit(MD_REFUSED)
     args.out_dir.mkdir(parents=True, exist_ok=True)
 
-    runs = []
-    for v in values:
-        run_dir = args.out_dir / f"{key}={v}"
-        how = run_case(args.viscogas, args.case, args.set + [f"{key}={v}"], run_dir, args.quiet,
-                       "convergence", f"{key}={v}")
-        summary = json.loads((run_dir / "summary.json").read_text())
+    todo = [(args.set + [f"{key}={v}"], args.out_dir / f"{key}={v}", f"{key}={v}") for v in values]
+    done = {}  # index in values -> the run's entry
+
+    def measure(k, how):  # as each run completes (in that order with --jobs > 1)
+        summary = json.loads((todo[k][1] / "summary.json").read_text())
         q, work = quantities(summary)
-        runs.append({"value": v, "how": how, "dir": str(run_dir), "quantities": q,
-                     "floor": args.floor if args.floor is not None else floor_of(summary),
-                     **work})
-        print(f"{key}={v} ({how}): {work['steps']} steps, {work['wall_s']:.3g} s", flush=True)
+        done[k] = {"value": values[k], "how": how, "dir": str(todo[k][1]), "quantities": q,
+                   "floor": args.floor if args.floor is not None else floor_of(summary),
+                   **work}
+        print(f"{key}={values[k]} ({how}): {work['steps']} steps, {work['wall_s']:.3g} s",
+              flush=True)
+
+    run_cases(args.viscogas, args.case, todo, args.quiet, "convergence", args.jobs, measure)
+    runs = [done[k] for k in range(len(values))]
 
     ref = next(r for r in runs if r["value"] == reference)
     xs = numeric(values)
@@ -171,7 +194,9 @@ def main():
                 math.log(xs[j]) - math.log(xs[i]))
 
     print(f"\n{args.case}, {key} varied; reference {key}={reference}"
-          + (f"; --set {' '.join(args.set)}" if args.set else ""))
+          + (f"; --set {' '.join(args.set)}" if args.set else "")
+          + (f"; runs {args.jobs} at a time, so the wall times share the machine"
+             if args.jobs > 1 else ""))
     print(f"  {'value':>12} {'steps':>9} {'F evals':>9} {'wall s':>8} {'max diff':>14}"
           f" {'slope':>6}  quantity")
     for r in runs:
@@ -181,7 +206,7 @@ def main():
               f" {diff:>14} {'' if slope is None else f'{slope:.2f}':>6}  {r['worst'] or ''}")
 
     report = {"case": args.case, "key": key, "values": values, "reference": reference,
-              "set": args.set, "runs": runs}
+              "set": args.set, "jobs": args.jobs, "runs": runs}
     (args.out_dir / "convergence.json").write_text(json.dumps(report, indent=2) + "\n")
 
     shown = [r for r in runs if r is not ref and r["max_difference"]]

@@ -19,11 +19,17 @@ min, max; for quantities spanning decades the mean and deviation of log10):
 
 and draws OUT_DIR/ensemble.png (E/E_HCS and flow share against C, one line per seed).
 A seed whose directory holds a completed run is not run again; one holding a checkpoint
-of an interrupted run is resumed (Ctrl-C stops the running seed with a checkpoint, so
+of an interrupted run is resumed (Ctrl-C stops the running seeds with their checkpoints, so
 running the same command again continues where it stopped).
 
+--jobs J runs up to J seeds at once, one core each; their progress lines on stderr then
+carry the seed ("[seed 3] md ..."). Each run is the same bit for bit whatever J is (each
+is one process with its own seed); only the order of the "seed K" lines follows the order
+in which the seeds complete. (On a machine whose cores share the memory and last-level
+cache, as here, two md runs at N = 1e5 each run slower than one alone.)
+
 usage: /usr/bin/python3 tools/md_ensemble.py CASE OUT_DIR [--seeds 1-8 | --seeds 1,4,7]
-           [--set KEY=VALUE ...] [--viscogas PATH] [--quiet]
+           [--set KEY=VALUE ...] [--jobs J] [--viscogas PATH] [--quiet]
 """
 import argparse
 import json
@@ -39,7 +45,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from case_runs import run_case  # noqa: E402
+from case_runs import run_cases  # noqa: E402
 from plot_md import second_order, text  # noqa: E402
 
 HCS_TOLERANCE = 0.1  # the end of the HCS: E off the cooling law by more than this
@@ -121,25 +127,31 @@ def main():
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     ap.add_argument("--viscogas", default=str(pathlib.Path(__file__).resolve().parents[1] / "build" / "viscogas"))
     ap.add_argument("--quiet", action="store_true", help="no progress from the runs")
+    ap.add_argument("--jobs", type=int, default=1, metavar="J",
+                    help="run up to J seeds at once (each run uses one core; default 1)")
     args = ap.parse_args()
+    if args.jobs < 1:
+        sys.exit("md_ensemble: --jobs must be at least 1")
     if any(kv.split("=", 1)[0].strip() == "seed" for kv in args.set):
         sys.exit("md_ensemble: the seeds come from --seeds, not --set seed=")
     args.out_dir.mkdir(parents=True, exist_ok=True)
 
-    per_seed, curves = [], []
-    for seed in args.seeds:
-        run_dir = args.out_dir / f"seed-{seed}"
-        how = run_case(args.viscogas, args.case, args.set + [f"seed={seed}"], run_dir,
-                       args.quiet, "md_ensemble", f"seed {seed}")
-        m, curve = measure(run_dir)
-        per_seed.append(m)
-        curves.append((seed, curve))
+    runs = [(args.set + [f"seed={seed}"], args.out_dir / f"seed-{seed}", f"seed {seed}")
+            for seed in args.seeds]
+    measured = {}  # index in args.seeds -> (measurements, curve)
+
+    def report_seed(k, how):  # as each seed completes (in that order with --jobs > 1)
+        m, curve = measured[k] = measure(runs[k][1])
         end = "not reached" if m["C_hcs_end"] is None else f"{m['C_hcs_end']:.0f}"
-        print(f"seed {seed} ({how}): end of HCS at C = {end}, "
+        print(f"seed {args.seeds[k]} ({how}): end of HCS at C = {end}, "
               f"peak E/E_HCS = {m['peak_E_over_E_HCS']:.3g} at C = {m['C_peak']:.0f}, "
               f"E/E0 = {m['final_E_over_E0']:.3g}"
               + (f", flow share max {m['flow_share_max']:.2f}" if "flow_share_max" in m else ""),
               flush=True)
+
+    run_cases(args.viscogas, args.case, runs, args.quiet, "md_ensemble", args.jobs, report_seed)
+    per_seed = [measured[k][0] for k in range(len(runs))]
+    curves = [(seed, measured[k][1]) for k, seed in enumerate(args.seeds)]
 
     stats = statistics(per_seed)
     report = {"case": args.case, "set": args.set, "seeds": args.seeds,

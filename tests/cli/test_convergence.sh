@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # tools/convergence.py end to end: a tolerance study of linear-shear (differences fall with
 # rtol, about in proportion), a step study of ssp_rk3 on a smooth hydro flow (slope 3, the
-# method's order), a rerun that reuses the completed runs, and refused input.
+# method's order), the same with --jobs 2, a rerun that reuses the completed runs, and
+# refused input.
 # usage: test_convergence.sh VISCOGAS_BINARY
 set -euo pipefail
 bin="$1"
@@ -38,6 +39,20 @@ for run in r["runs"][1:-1]:
 PY
 [ -s "$out/hyd/convergence.png" ] || fail "no convergence.png"
 
+# The same study two runs at a time: the same results (the wall times may differ).
+conv shear-mode-k0.08 "$out/par" --vary hydro.cfl=0.8,0.4,0.2,0.1 --set hydro.nx=32 \
+  --set hydro.ny=4 --set hydro.end.value=300.0 --jobs 2 > "$out/par.log" ||
+  fail "hydro study with --jobs 2 failed: $(cat "$out/par.log")"
+/usr/bin/python3 - "$out/hyd/convergence.json" "$out/par/convergence.json" <<'PY' || fail "--jobs 2 differs: $(cat "$out/par.log")"
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:])
+assert a["jobs"] == 1 and b["jobs"] == 2
+for x, y in zip(a["runs"], b["runs"], strict=True):
+    assert x["value"] == y["value"] and x["quantities"] == y["quantities"], (x, y)
+    assert x["steps"] == y["steps"] and x["max_difference"] == y["max_difference"], (x, y)
+PY
+grep -q "2 at a time, so the wall times share the machine" "$out/par.log" || fail "no note of --jobs: $(cat "$out/par.log")"
+
 conv linear-shear "$out/lin" --vary linear.rtol=1e-4,1e-6,1e-8,1e-10 > "$out/again.log" || fail "rerun failed"
 grep -q "linear.rtol=1e-6 (already completed)" "$out/again.log" || fail "a completed run was rerun"
 
@@ -47,4 +62,5 @@ if conv md-quick "$out/md" --vary seed=1,2 --set gas.N=100 --set md.end.value=1.
   fail "an md study was accepted"
 fi
 grep -q "md_ensemble.py" "$out/md.log" || fail "message: $(cat "$out/md.log")"
+[ ! -e "$out/md" ] || fail "the md study ran before it was refused"
 echo "convergence: ok"
