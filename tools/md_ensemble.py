@@ -25,8 +25,8 @@ running the same command again continues where it stopped).
 --jobs J runs up to J seeds at once, one core each; their progress lines on stderr then
 carry the seed ("[seed 3] md ..."). Each run is the same bit for bit whatever J is (each
 is one process with its own seed); only the order of the "seed K" lines follows the order
-in which the seeds complete. (On a machine whose cores share the memory and last-level
-cache, as here, two md runs at N = 1e5 each run slower than one alone.)
+in which the seeds complete. (Runs side by side share the memory and the last-level cache;
+at N = 1e5, where the engine mostly waits for memory, each may run slower than alone.)
 
 usage: /usr/bin/python3 tools/md_ensemble.py CASE OUT_DIR [--seeds 1-8 | --seeds 1,4,7]
            [--set KEY=VALUE ...] [--jobs J] [--viscogas PATH] [--quiet]
