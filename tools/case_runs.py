@@ -12,6 +12,7 @@ their checkpoints), and the script exits with the failed run's command and exit 
 
 With jobs > 1 each line a run writes to stderr (progress, notes) is prefixed with its label.
 """
+import argparse
 import json
 import signal
 import subprocess
@@ -31,12 +32,26 @@ def status_of(run_dir):
     return None, None
 
 
+def set_options(sets):
+    """viscogas's arguments for the KEY=VALUE overrides `sets`: --set KEY=VALUE ..."""
+    return [arg for kv in sets for arg in ("--set", kv)]
+
+
+def add_jobs_option(parser, what):
+    """The --jobs J option of the scripts that call run_cases (`what`: "seeds", "values")."""
+    def at_least_one(text):
+        jobs = int(text)
+        if jobs < 1:
+            raise argparse.ArgumentTypeError("must be at least 1")
+        return jobs
+    parser.add_argument("--jobs", type=at_least_one, default=1, metavar="J",
+                        help=f"run up to J {what} at once, one core each (default 1)")
+
+
 def plan(viscogas, case, sets, run_dir, quiet, tool):
     """(command, how) that brings run_dir to a completed run of CASE with the --set options
     `sets`: how is "run" or "resumed"; (None, "already completed") if it holds one."""
-    overrides = []
-    for kv in sets:
-        overrides += ["--set", kv]
+    overrides = set_options(sets)
     quiet = ["--quiet"] if quiet else []
     state, summary = status_of(run_dir)
     if state == "completed":
@@ -68,9 +83,9 @@ def _prefix_lines(stream, label, lock):
 
 def run_cases(viscogas, case, runs, quiet, tool, jobs=1, on_done=None):
     """runs: a list of (sets, run_dir, label). Runs them in that order, at most `jobs` at
-    once, and returns how each was brought to completion ("already completed", "resumed",
-    "run"), in the order of `runs`. on_done(index, how), if given, is called as each one
-    completes (in the order they complete). tool names the caller in messages."""
+    once. on_done(index, how), if given, is called as each one completes (in the order they
+    complete), with how it was brought to completion: "already completed", "resumed" or
+    "run". tool names the caller in messages."""
     if jobs < 1:
         sys.exit(f"{tool}: --jobs must be at least 1")
     # Every run's command first, so that a directory of another case stops the script
@@ -164,5 +179,4 @@ def run_cases(viscogas, case, runs, quiet, tool, jobs=1, on_done=None):
         if not failed:
             lines.append(f"{tool}: the same command continues")
         sys.exit("\n".join(lines))
-    return hows
 

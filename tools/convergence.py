@@ -55,7 +55,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from case_runs import run_cases  # noqa: E402
+from case_runs import add_jobs_option, run_cases, set_options  # noqa: E402
 
 MD_REFUSED = ("convergence: module md has no tolerance to vary "
               "(for md, tools/md_ensemble.py measures the scatter over seeds)")
@@ -138,12 +138,8 @@ def main():
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     ap.add_argument("--viscogas", default=str(pathlib.Path(__file__).resolve().parents[1] / "build" / "viscogas"))
     ap.add_argument("--quiet", action="store_true", help="no progress from the runs")
-    ap.add_argument("--jobs", type=int, default=1, metavar="J",
-                    help="run up to J values at once (their wall times then share the machine; "
-                    "default 1)")
+    add_jobs_option(ap, "values")  # (their wall times then share the machine)
     args = ap.parse_args()
-    if args.jobs < 1:
-        sys.exit("convergence: --jobs must be at least 1")
     key, values = args.vary
     if any(kv.split("=", 1)[0].strip() == key for kv in args.set):
         sys.exit(f"convergence: {key} is the varied key; do not --set it too")
@@ -151,9 +147,9 @@ def main():
     if reference not in values:
         sys.exit(f"convergence: --reference {reference} is not one of the values {values}")
     # An md case has nothing to converge: refused before anything runs.
-    sets = [a for kv in args.set + [f"{key}={values[0]}"] for a in ("--set", kv)]
-    shown = subprocess.run([args.viscogas, "show", args.case] + sets, capture_output=True,
-                           text=True)
+    shown = subprocess.run([args.viscogas, "show", args.case]
+                           + set_options(args.set + [f"{key}={values[0]}"]),
+                           capture_output=True, text=True)
     if shown.returncode != 0:
         sys.exit(shown.stderr.strip() or f"convergence: `viscogas show {args.case}` failed")
     if tomllib.loads(shown.stdout).get("module") == "md":

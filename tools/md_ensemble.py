@@ -45,7 +45,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from case_runs import run_cases  # noqa: E402
+from case_runs import add_jobs_option, run_cases  # noqa: E402
 from plot_md import second_order, text  # noqa: E402
 
 HCS_TOLERANCE = 0.1  # the end of the HCS: E off the cooling law by more than this
@@ -127,11 +127,8 @@ def main():
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     ap.add_argument("--viscogas", default=str(pathlib.Path(__file__).resolve().parents[1] / "build" / "viscogas"))
     ap.add_argument("--quiet", action="store_true", help="no progress from the runs")
-    ap.add_argument("--jobs", type=int, default=1, metavar="J",
-                    help="run up to J seeds at once (each run uses one core; default 1)")
+    add_jobs_option(ap, "seeds")
     args = ap.parse_args()
-    if args.jobs < 1:
-        sys.exit("md_ensemble: --jobs must be at least 1")
     if any(kv.split("=", 1)[0].strip() == "seed" for kv in args.set):
         sys.exit("md_ensemble: the seeds come from --seeds, not --set seed=")
     args.out_dir.mkdir(parents=True, exist_ok=True)
