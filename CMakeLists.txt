@@ -85,7 +85,7 @@ target_link_libraries(viscogas_io PUBLIC hdf5::hdf5)
 
 viscogas_library(cases src/cases/case.cpp src/cases/schema.cpp src/cases/schema_common.cpp
                  src/cases/schema_linear.cpp src/cases/schema_hydro.cpp src/cases/schema_md.cpp
-                 src/cases/case_physics.cpp)
+                 src/cases/schema_memory.cpp src/cases/case_physics.cpp)
 target_link_libraries(viscogas_cases PUBLIC viscogas_physics viscogas_hydro viscogas_md tomlplusplus::tomlplusplus fmt::fmt)
 target_compile_definitions(viscogas_cases PRIVATE VISCOGAS_SOURCE_CASES_DIR="${CMAKE_SOURCE_DIR}/cases")
 

@@ -17,6 +17,7 @@ add_executable(viscogas_tests
   hydro/test_hydro_validation.cpp
   hydro/test_hydro_invariants.cpp
   hydro/test_hydro_imex.cpp
+  hydro/test_hydro_initial.cpp
   md/test_md.cpp
   md/test_md_vs_hydro.cpp
   md/test_event_calendar.cpp)

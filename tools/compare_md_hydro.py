@@ -12,6 +12,9 @@ writes to --json (default HYDRO_DIR/../compare-md-hydro.json):
   - at physical times t = 10, 100, ... (decades within both runs): E/E0, E/E_HCS(t) (the
     HCS law at the same time, physics.md s.3) and the collisions per particle C of each;
   - the peak of E/E_HCS(t) in each, and where;
+  - the cluster milestones of each (summary.json milestones_collisions, from the density
+    variance coarse-grained to the same boxes on both sides, output.coarse_grain): when
+    clusters form, peak (and the peak variance) and dissolve, in C and in physical time;
   - the density variance of each at the md run's snapshots (md: of its coarse-grained
     field nu, if output.fields_grid was set), at the snapshot's time.
 
@@ -109,6 +112,32 @@ def main():
         print(f"{name}: E/E_HCS(t) peaks at {p['E_over_E_HCS']:.3g} at t = {p['time']:.3g} "
               f"(C = {p['collisions']:.0f}); the run ends at t = {e['time']:.3g}, C = {e['collisions']:.0f}")
 
+    # The cluster milestones, coarse-grained at one physical scale on both sides.
+    summaries = {name: json.loads((d / "summary.json").read_text())
+                 for name, d in (("md", args.md_dir), ("hydro", args.hydro_dir))}
+    cg = {name: s_.get("coarse_grain", {}).get("boxes_per_side") for name, s_ in summaries.items()}
+    milestones = {}
+    print(f"cluster milestones (density variance over {cg['md']} x {cg['md']} boxes in md, "
+          f"{cg['hydro']} x {cg['hydro']} in hydro; collisions per particle C, time t):")
+    if cg["md"] != cg["hydro"]:
+        print("  note: the two runs were coarse-grained to different boxes (output.coarse_grain)")
+    for key in ("clusters_form", "density_variance_peak", "clusters_dissolved"):
+        row = {}
+        for name, t_, C_ in (("md", ms["time"][:], ms["collisions"][:]),
+                             ("hydro", hs["time"][:], hs["collisions"][:])):
+            c = summaries[name].get("milestones_collisions", {}).get(key)
+            row[name] = None if c is None else {"collisions": c, "time": float(np.interp(c, C_, t_))}
+        milestones[key] = row
+        cells = [("never (or not known)" if v is None
+                  else f"C = {v['collisions']:.4g}, t = {v['time']:.3g}") for v in row.values()]
+        print(f"  {key:<24} md {cells[0]:<28} hydro {cells[1]}")
+    for name in ("md", "hydro"):
+        v = summaries[name].get("milestones_collisions", {}).get("density_variance_peak_value")
+        milestones.setdefault("density_variance_peak_value", {})[name] = v
+    peak = ["not known" if v is None else f"{v:.3g}"
+            for v in milestones["density_variance_peak_value"].values()]
+    print(f"  {'peak variance':<24} md {peak[0]:<28} hydro {peak[1]}")
+
     variance = []
     for key in sorted(md["snapshots"]):
         s = md["snapshots"][key]
@@ -133,6 +162,7 @@ def main():
                                     "hydro_transport_scales": {c: tr.get(c + "_scale", 1.0)
                                                                for c in ("eta", "kappa")},
                                     "at_time": rows, "peak_E_over_E_HCS": peaks, "ends": ends,
+                                    "cluster_milestones": milestones,
                                     "density_variance": variance}, indent=2) + "\n")
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
     ax1.loglog(mt, mR, label="md")

@@ -195,9 +195,22 @@ std::filesystem::path run_case(const cases::CaseDocument& c, const RunOptions& o
   const io::OutputDir dir =
       opts.resume_dir.empty() ? io::OutputDir(out, opts.force) : io::OutputDir::existing(out);
   if (opts.resume_dir.empty()) dir.write_text("case.toml", c.to_toml());
-  if (module == "linear") run_linear(c, opts, dir);
-  if (module == "hydro") run_hydro(c, opts, dir);
-  if (module == "md") run_md(c, opts, dir);
+  try {
+    if (module == "linear") run_linear(c, opts, dir);
+    if (module == "hydro") run_hydro(c, opts, dir);
+    if (module == "md") run_md(c, opts, dir);
+  } catch (...) {
+    // A new run refused before it wrote anything (its initial state, say) leaves nothing:
+    // the directory it made holds only case.toml then.
+    std::error_code ec;
+    if (opts.resume_dir.empty()) {
+      bool only_case = true;
+      for (const auto& e : std::filesystem::directory_iterator(out, ec))
+        only_case = only_case && e.path().filename() == "case.toml";
+      if (!ec && only_case) std::filesystem::remove_all(out, ec);
+    }
+    throw;
+  }
   return out;
 }
 

@@ -31,7 +31,9 @@ hydro::Limiter limiter_of(const std::string& s) {
 
 using io::get, io::get_vec, io::get_string, io::put, io::put_vec, io::put_string;
 
-constexpr char kMagic[8] = {'V', 'G', 'H', 'D', 'C', 'K', 'P', '2'};
+// Format 3 adds the coarse-grained density variance to the series rows and the milestones.
+constexpr char kMagic[8] = {'V', 'G', 'H', 'D', 'C', 'K', 'P', '3'};
+constexpr char kMagicFormat2[8] = {'V', 'G', 'H', 'D', 'C', 'K', 'P', '2'};
 
 // The keys in which a resumed hydro run may differ from its checkpoint's case: it is then
 // extended (docs/outputs.md, "Extending a run"). All other keys shape the trajectory or the
@@ -60,6 +62,7 @@ constexpr double hydro::Diagnostics::*kRowFields[] = {&hydro::Diagnostics::tau,
                                                       &hydro::Diagnostics::theta_min,
                                                       &hydro::Diagnostics::theta_max,
                                                       &hydro::Diagnostics::density_variance,
+                                                      &hydro::Diagnostics::density_variance_cg,
                                                       &hydro::Diagnostics::mean_theta};
 
 // ModeAmplitudes is {int, 4 bytes of padding, 3 doubles}. Written field by field, the
@@ -113,7 +116,14 @@ hydro::RunCheckpoint read_hydro_checkpoint(const std::filesystem::path& dir,
                                            const cases::CaseDocument& c,
                                            std::optional<cases::CaseDocument>* extends) {
   const auto file = dir / "checkpoint.bin";
-  std::ifstream i = open_checkpoint(file, kMagic, "hydro", c, kExtensionKeys, extends);
+  bool format2 = false;
+  std::ifstream i =
+      open_checkpoint(file, kMagic, "hydro", c, kExtensionKeys, extends, kMagicFormat2, &format2);
+  if (format2)
+    throw cases::CaseError({{file.string(), "",
+                             "a hydro checkpoint of format 2, written before the coarse-grained "
+                             "milestones (output.coarse_grain): this version cannot continue it; "
+                             "run the case afresh"}});
   hydro::RunCheckpoint k;
   get(i, k.tau), get(i, k.step), get(i, k.rhs_evaluations), get(i, k.wall_seconds);
   get_vec(i, k.y);
@@ -190,6 +200,10 @@ HydroProblem::HydroProblem(const cases::CaseDocument& c) {
     initial.density_noise = c.get_string("hydro.initial.density_noise");
   initial.particles_per_cell =
       gas.number_density() * box_side * box_side / (static_cast<double>(nx) * ny);
+  initial.disks = gas.number_density() * box_side * box_side;
+  if (c.has("hydro.initial.cutoff")) initial.cutoff = c.get_float("hydro.initial.cutoff") / 0.5;
+  // The equilibrium density fluctuations of the case's EOS: S(0) = 1 for the ideal gas.
+  initial.structure_factor = tp.eos == hydro::Eos::kIdeal ? 1.0 : gas.structure_factor0();
   initial.seed = static_cast<std::uint64_t>(c.get_int("seed"));
   stepper.method = c.get_string("hydro.integrator");
   if (c.has("hydro.cfl")) stepper.cfl = c.get_float("hydro.cfl");
@@ -208,6 +222,10 @@ HydroProblem::HydroProblem(const cases::CaseDocument& c) {
   for (auto m : c.get_int_array("output.modes"))
     settings.mode_indices.push_back(static_cast<int>(m));
   settings.max_steps = c.get_int("hydro.max_steps");
+  settings.coarse_boxes = physics::coarse_boxes_per_side(
+      box_side, c.get_float("output.coarse_grain") * gas.mean_free_path());
+  settings.coarse_thermal_variance = initial.structure_factor * settings.coarse_boxes *
+                                     settings.coarse_boxes / initial.disks;
 }
 
 void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::OutputDir& od) {
@@ -328,6 +346,11 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
                {"box_side_reduced", g.lx},
                {"cell_reduced", g.hx},
                {"particles_per_cell", p.initial.particles_per_cell}};
+  const int boxes = p.settings.coarse_boxes;
+  j["coarse_grain"] = {{"boxes_per_side", boxes},
+                       {"box_l0", p.box_side / boxes / p.gas.mean_free_path()},
+                       {"disks_per_box", p.initial.disks / (boxes * boxes)},
+                       {"thermal_variance", p.settings.coarse_thermal_variance}};
   j["effects"] = p.effects;
   j["integrator"] = {{"method", p.stepper.method},
                      {"steps", r.steps},
@@ -350,7 +373,8 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
                 {"E_over_E0", f.energy_hcs * f.t_h_ratio / e0},
                 {"mass", f.mass},
                 {"momentum", {f.momentum_x, f.momentum_y}},
-                {"density_variance", f.density_variance}};
+                {"density_variance", f.density_variance},
+                {"density_variance_cg", f.density_variance_cg}};
   j["extremes_over_run"] = {{"nu_min", m.nu_min}, {"nu_max", m.nu_max}, {"theta_min", m.theta_min}};
   j["conservation"] = {{"mass_relative_drift", (f.mass - s.front().mass) / s.front().mass},
                        {"momentum_final", {f.momentum_x, f.momentum_y}}};
@@ -358,7 +382,8 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
       // NaN (never) is written as null
       {"hcs_energy_deviates_1pc", m.hcs_1pc},
       {"hcs_energy_deviates_10pc", m.hcs_10pc},
-      {"clusters_form", m.clusters_form},  // variance > 10x initial (and > 1e-3)
+      // of the coarse-grained variance: above 10x its equilibrium value (coarse_grain)
+      {"clusters_form", m.clusters_form},
       {"density_variance_peak", m.variance_peak_at},
       {"density_variance_peak_value", m.variance_peak},
       // below 10% of its peak from here to the end of the run
@@ -400,6 +425,8 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
       h5.write("/series/theta_max", column([](const auto& d) { return d.theta_max; }));
       h5.write("/series/density_variance",
                column([](const auto& d) { return d.density_variance; }));
+      h5.write("/series/density_variance_cg",
+               column([](const auto& d) { return d.density_variance_cg; }));
       h5.write("/series/mean_theta", column([](const auto& d) { return d.mean_theta; }));
       const auto nm = p.settings.mode_indices.size();
       if (nm) {

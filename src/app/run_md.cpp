@@ -26,6 +26,9 @@ using io::get, io::get_vec, io::put, io::put_vec;
 struct Row {
   double collisions, time, energy, hcs_collisions, hcs_time, pressure, kurtosis, px, py;
   double flow_energy;  // per particle, from the coarse-grained velocity (NaN without a grid)
+  // var(nu) over the output.coarse_grain boxes: disks per box over their mean (NaN in rows of
+  // a format 3 or 4 checkpoint)
+  double density_variance_cg;
   std::vector<double> rho, wpar, wperp;
 };
 
@@ -73,6 +76,37 @@ CoarseFields coarse_grain(const md::Engine& e, const std::vector<md::Disk>& disk
   return f;
 }
 
+// The cluster milestones of the series rows, as hydro's (hydro/simulation.hpp) but at the
+// rows only (md.series_interval apart): collisions per particle at which E/E_HCS (by
+// collisions) first leaves its initial value by 1% and 10%, the coarse-grained density
+// variance first exceeds 10x its equilibrium value (clusters form), peaks, and stays below
+// 10% of its peak from there to the end (clusters dissolved). null: never, or not known (rows
+// of an older checkpoint without the variance).
+nlohmann::json cluster_milestones(const std::vector<Row>& rows, double thermal_variance) {
+  double hcs_1pc = NAN, hcs_10pc = NAN, form = NAN, peak = 0.0, peak_at = NAN, dissolved = NAN;
+  const double e0 = rows.front().energy / rows.front().hcs_collisions;
+  bool known = true;
+  for (const auto& r : rows) {
+    const double off = std::abs(r.energy / r.hcs_collisions / e0 - 1.0);
+    if (std::isnan(hcs_1pc) && off > 0.01) hcs_1pc = r.collisions;
+    if (std::isnan(hcs_10pc) && off > 0.10) hcs_10pc = r.collisions;
+    const double var = r.density_variance_cg;
+    known = known && !std::isnan(var);
+    if (std::isnan(form) && var > 10.0 * thermal_variance) form = r.collisions;
+    if (var > peak) peak = var, peak_at = r.collisions;
+    if (var >= 0.1 * peak)
+      dissolved = NAN;
+    else if (std::isnan(dissolved))
+      dissolved = r.collisions;
+  }
+  nlohmann::json j = {{"hcs_energy_deviates_1pc", hcs_1pc}, {"hcs_energy_deviates_10pc", hcs_10pc}};
+  j["clusters_form"] = known ? form : NAN;
+  j["density_variance_peak"] = known ? peak_at : NAN;
+  j["density_variance_peak_value"] = known ? peak : NAN;
+  j["clusters_dissolved"] = known ? dissolved : NAN;
+  return j;
+}
+
 // What a checkpoint holds besides the engine: the outputs so far.
 struct RunnerState {
   std::vector<Row> rows;
@@ -88,8 +122,10 @@ struct RunnerState {
 const std::vector<std::string> kExtensionKeys = {"md.end.value", "md.checkpoint_interval",
                                                  "output.snapshots"};
 
-// Format 4 adds wall_seconds to format 3, which is still read (as 0 s before the resume).
-constexpr char kMagic[8] = {'V', 'G', 'M', 'D', 'C', 'K', 'P', '4'};
+// Format 4 adds wall_seconds to format 3, format 5 the rows' density_variance_cg; both older
+// ones are still read (0 s before the resume, NaN variances).
+constexpr char kMagic[8] = {'V', 'G', 'M', 'D', 'C', 'K', 'P', '5'};
+constexpr char kMagicFormat4[8] = {'V', 'G', 'M', 'D', 'C', 'K', 'P', '4'};
 constexpr char kMagicFormat3[8] = {'V', 'G', 'M', 'D', 'C', 'K', 'P', '3'};
 
 void write_checkpoint(const io::OutputDir& od, const std::string& case_text,
@@ -108,7 +144,7 @@ void write_checkpoint(const io::OutputDir& od, const std::string& case_text,
     for (const auto& row : r.rows) {
       put(o, row.collisions), put(o, row.time), put(o, row.energy), put(o, row.hcs_collisions);
       put(o, row.hcs_time), put(o, row.pressure), put(o, row.kurtosis), put(o, row.px),
-          put(o, row.py), put(o, row.flow_energy);
+          put(o, row.py), put(o, row.flow_energy), put(o, row.density_variance_cg);
       put_vec(o, row.rho), put_vec(o, row.wpar), put_vec(o, row.wperp);
     }
     put<std::uint64_t>(o, r.snapshots.size());
@@ -130,9 +166,14 @@ void write_checkpoint(const io::OutputDir& od, const std::string& case_text,
 void read_checkpoint(const std::filesystem::path& file, const cases::CaseDocument& c,
                      md::EngineState& e, RunnerState& r,
                      std::optional<cases::CaseDocument>* extends = nullptr) {
-  bool format3 = false;
+  // Which older format, if any: the last byte of the magic word.
+  char word[8] = {};
+  std::ifstream(file, std::ios::binary).read(word, 8);
+  const char* older = word[7] == '3' ? kMagicFormat3 : kMagicFormat4;
+  bool is_older = false;
   std::ifstream i =
-      open_checkpoint(file, kMagic, "md", c, kExtensionKeys, extends, kMagicFormat3, &format3);
+      open_checkpoint(file, kMagic, "md", c, kExtensionKeys, extends, older, &is_older);
+  const bool format3 = is_older && older == kMagicFormat3;
   get_vec(i, e.disks);
   get_vec(i, e.counts);
   get(i, e.scale), get(i, e.time_before), get(i, e.energy_ref), get(i, e.stats);
@@ -146,6 +187,8 @@ void read_checkpoint(const std::filesystem::path& file, const cases::CaseDocumen
     get(i, row.collisions), get(i, row.time), get(i, row.energy), get(i, row.hcs_collisions);
     get(i, row.hcs_time), get(i, row.pressure), get(i, row.kurtosis), get(i, row.px),
         get(i, row.py), get(i, row.flow_energy);
+    row.density_variance_cg = NAN;
+    if (!is_older) get(i, row.density_variance_cg);
     get_vec(i, row.rho), get_vec(i, row.wpar), get_vec(i, row.wperp);
   }
   get(i, n);
@@ -220,6 +263,9 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
   const auto grid = c.get_int_array("output.fields_grid");
   const int gx = grid.empty() ? 0 : static_cast<int>(grid[0]);
   const int gy = grid.empty() ? 0 : static_cast<int>(grid[1]);
+  const int boxes = physics::coarse_boxes_per_side(
+      L, c.get_float("output.coarse_grain") * gas.mean_free_path());
+  const double thermal_variance = gas.structure_factor0() * boxes * boxes / static_cast<double>(n);
   const double heat_interval = c.get_float("output.heat_moment_interval");
 
   RunnerState rs;
@@ -307,6 +353,18 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
     std::optional<CoarseFields> cg;
     if (gx > 0) cg = coarse_grain(e, disks, gas.mass, gx, gy);
     row.flow_energy = cg ? cg->flow_energy : NAN;
+    {  // disks per coarse-graining box
+      std::vector<double> count(static_cast<std::size_t>(boxes) * boxes, 0.0);
+      for (const auto& d : disks) {
+        const int i = std::min(boxes - 1, static_cast<int>(d.x / L * boxes));
+        const int j = std::min(boxes - 1, static_cast<int>(d.y / L * boxes));
+        count[static_cast<std::size_t>(j) * boxes + i] += 1.0;
+      }
+      const double mean = n / static_cast<double>(count.size());
+      double var = 0.0;
+      for (double v : count) var += (v / mean - 1.0) * (v / mean - 1.0);
+      row.density_variance_cg = var / static_cast<double>(count.size());
+    }
     const double vt = std::sqrt(2.0 * row.energy / gas.mass);  // thermal speed: reduced w = u / v_T
     for (int l : modes) {
       const double k = 2.0 * std::numbers::pi * l / L;
@@ -409,6 +467,11 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
   j["N"] = n;
   j["box_side_sigma"] = L;
   j["cells"] = {{"per_side", e.cells_per_side()}, {"width_sigma", e.cell_width() / gas.sigma}};
+  j["coarse_grain"] = {{"boxes_per_side", boxes},
+                       {"box_l0", L / boxes / gas.mean_free_path()},
+                       {"disks_per_box", static_cast<double>(n) / (boxes * boxes)},
+                       {"thermal_variance", thermal_variance}};
+  j["milestones_collisions"] = cluster_milestones(rs.rows, thermal_variance);
   j["final"] = {{"collisions_per_particle", e.collisions_per_particle()},
                 {"time", e.physical_time()},
                 {"E_over_E0", e.energy_per_particle() / gas.T0},
@@ -459,6 +522,8 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
       h5.write("/series/kurtosis", col([](const Row& r) { return r.kurtosis; }));
       h5.write("/series/momentum_x", col([](const Row& r) { return r.px; }));
       h5.write("/series/momentum_y", col([](const Row& r) { return r.py; }));
+      h5.write("/series/density_variance_cg",
+               col([](const Row& r) { return r.density_variance_cg; }));
       if (gx > 0) h5.write("/series/flow_energy", col([](const Row& r) { return r.flow_energy; }));
       if (!modes.empty()) {
         std::vector<double> idx(modes.begin(), modes.end()), rho, wpar, wperp;

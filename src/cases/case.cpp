@@ -2,7 +2,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <set>
@@ -470,14 +472,31 @@ CaseDocument parse_case(const std::string& text, const std::string& origin, cons
       continue;
     }
     const std::string key = o.substr(0, eq), text_value = o.substr(eq + 1);
+    // One key and one value per --set: a line break would let a second key in unseen, and
+    // a table would replace the case's whole section (gas={phi=0.3} dropped gas.N).
+    if (o.find_first_of("\r\n") != std::string::npos) {
+      diags.push_back({where, "", "one key=value per --set: this one holds a line break"});
+      continue;
+    }
     toml::table parsed;
     try {
       parsed = toml::parse("v = " + text_value);
     } catch (const toml::parse_error&) {
       parsed.insert_or_assign("v", text_value);  // a bare word is a string
     }
+    const auto* value = parsed.get("v");
+    bool has_table = parsed.size() != 1 || value->is_table();
+    if (const auto* arr = value->as_array())
+      for (const auto& e : *arr) has_table = has_table || e.is_table() || e.is_array();
+    if (has_table) {
+      diags.push_back({where, key,
+                       "--set takes a number, string, boolean or array of them; set the keys of "
+                       "a table one by one (--set " +
+                           key + ".KEY=VALUE)"});
+      continue;
+    }
     bool inserted = false;
-    parsed.get("v")->visit([&](auto&& x) { inserted = insert_at(doc, key, x); });
+    value->visit([&](auto&& x) { inserted = insert_at(doc, key, x); });
     if (!inserted) {
       diags.push_back({where, key, "a parent of this key is not a table"});
       continue;
@@ -532,8 +551,9 @@ fs::path locate_case(const std::string& name_or_path) {
 
 CaseDocument load_case(const std::string& name_or_path, const std::vector<std::string>& overrides) {
   const fs::path p = locate_case(name_or_path);
-  std::ifstream in(p);
-  if (!in) {
+  std::error_code ec;
+  const auto status = fs::status(p, ec);
+  if (!fs::exists(status)) {
     std::string msg = "no such case file";
     if (p.parent_path() == cases_directory()) {
       std::vector<std::string> names;
@@ -544,6 +564,19 @@ CaseDocument load_case(const std::string& name_or_path, const std::vector<std::s
     }
     throw CaseError({{p.string(), "", msg}});
   }
+  // Only a regular file of a case's size is read: a FIFO would block, /dev/zero never end.
+  if (fs::is_directory(status))
+    throw CaseError({{p.string(), "", "is a directory, not a case file"}});
+  if (!fs::is_regular_file(status))
+    throw CaseError({{p.string(), "", "is not a regular file (a device, FIFO or socket)"}});
+  constexpr std::uintmax_t kMaxCaseBytes = 1 << 20;
+  if (const auto size = fs::file_size(p, ec); !ec && size > kMaxCaseBytes)
+    throw CaseError({{p.string(), "",
+                      fmt::format("{} bytes: too large for a case file (at most {})", size,
+                                  kMaxCaseBytes)}});
+  std::ifstream in(p);
+  if (!in)
+    throw CaseError({{p.string(), "", std::string("cannot be read: ") + std::strerror(errno)}});
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_case(ss.str(), p.string(), p.stem().string(), overrides);

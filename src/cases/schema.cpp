@@ -62,6 +62,7 @@ const Schema& case_schema() {
     add_linear_schema(s);
     add_hydro_schema(s);
     add_md_schema(s);
+    add_memory_check(s);
     return s;
   }();
   return schema;

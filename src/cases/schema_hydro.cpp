@@ -3,8 +3,10 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iterator>
 #include <viscogas/cases/case.hpp>
+#include <viscogas/cases/case_physics.hpp>
 #include <viscogas/cases/schema.hpp>
 #include <viscogas/hydro/effect.hpp>
 #include <viscogas/hydro/time_steppers.hpp>
@@ -172,8 +174,8 @@ void add_hydro_schema(Schema& s) {
   k.push_back({.path = "hydro.initial.kind",
                .type = ValueType::kString,
                .description = "initial state (initial.hpp)",
-               .choices = {"uniform", "thermal_noise", "shear_mode", "longitudinal_mode",
-                           "density_mode", "temperature_mode"},
+               .choices = {"uniform", "thermal_noise", "thermal_modes", "shear_mode",
+                           "longitudinal_mode", "density_mode", "temperature_mode"},
                .when = {hydro}});
   k.push_back({.path = "hydro.initial.theta",
                .type = ValueType::kFloat,
@@ -184,11 +186,22 @@ void add_hydro_schema(Schema& s) {
                .when = {hydro}});
   k.push_back({.path = "hydro.initial.noise_scale",
                .type = ValueType::kFloat,
-               .description = "thermal-noise amplitude relative to that of N/cells disks per cell",
+               .description = "thermal-noise amplitude relative to the equilibrium one (of N/cells "
+                              "disks per cell for thermal_noise, of N disks for thermal_modes)",
                .default_toml = "1.0",
                .min = 0.0,
                .min_exclusive = true,
-               .when = {hydro, {"hydro.initial.kind", {"thermal_noise"}}}});
+               .when = {hydro, {"hydro.initial.kind", {"thermal_noise", "thermal_modes"}}}});
+  k.push_back({.path = "hydro.initial.cutoff",
+               .type = ValueType::kFloat,
+               .description = "thermal_modes: shortest wavelength of the modes (units l0); the "
+                              "same seed gives the same field on every grid that resolves it "
+                              "(nx, ny > 2 L / cutoff); 25 l0: every grid of the paper's box "
+                              "from 46^2 up",
+               .default_toml = "25.0",
+               .min = 0.0,
+               .min_exclusive = true,
+               .when = {hydro, {"hydro.initial.kind", {"thermal_modes"}}}});
   k.push_back({.path = "hydro.initial.density_noise",
                .type = ValueType::kString,
                .description = "distribution of each cell's initial density: gaussian (can draw "
@@ -225,6 +238,16 @@ void add_hydro_schema(Schema& s) {
                .description = "collisions per particle at which fields are saved (increasing)",
                .default_toml = "[]",
                .min = 0.0,
+               .when = {{"module", {"hydro", "md"}}}});
+  k.push_back({.path = "output.coarse_grain",
+               .type = ValueType::kFloat,
+               .description =
+                   "side (units l0) of the square boxes that the cluster milestones' density "
+                   "variance is coarse-grained to; the box side is divided into the nearest "
+                   "whole number of them (summary.json coarse_grain)",
+               .default_toml = "25.0",
+               .min = 0.0,
+               .min_exclusive = true,
                .when = {{"module", {"hydro", "md"}}}});
   k.push_back(
       {.path = "output.modes",
@@ -310,6 +333,24 @@ void add_hydro_schema(Schema& s) {
              d.push_back(c.problem("output.modes",
                                    fmt::format("wave index {} exceeds nx/2 = {} (not resolved)", m,
                                                c.get_int("hydro.nx") / 2)));
+         if (c.has("hydro.initial.cutoff")) {
+           // The modes within the cutoff must be resolved: |m| < n/2 (initial.hpp).
+           const auto gas = make_gas(c);
+           const double side = c.get_string("hydro.box") == "from_N"
+                                   ? gas.box_side(static_cast<double>(c.get_int("gas.N")))
+                                   : c.get_float("hydro.box_side");
+           const double cutoff = c.get_float("hydro.initial.cutoff");
+           const int m = static_cast<int>(std::floor(side / gas.mean_free_path() / cutoff));
+           for (const char* key : {"hydro.nx", "hydro.ny"})
+             if (2 * m >= c.get_int(key))
+               d.push_back(c.problem(
+                   "hydro.initial.cutoff",
+                   fmt::format("the thermal modes down to {:g} l0 reach wave index {} in a box of "
+                               "{:.4g} l0, which {} = {} does not resolve: {} > {} is needed, or "
+                               "a cutoff above {:.4g} l0",
+                               cutoff, m, side / gas.mean_free_path(), key, c.get_int(key), key,
+                               2 * m, side / gas.mean_free_path() / ((c.get_int(key) - 1) / 2 + 1))));
+         }
          if (c.has("hydro.initial.mode_index") &&
              c.get_int("hydro.initial.mode_index") > c.get_int("hydro.nx") / 2)
            d.push_back(

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -24,8 +25,48 @@ CentredFields centred_fields(const RightHandSide& rhs, const std::vector<double>
   return c;
 }
 
+std::vector<CoarseGrain::Overlap> CoarseGrain::overlaps(int cells, int boxes) {
+  // In units of the box side: cell i is [i/cells, (i+1)/cells], box b [b/boxes, (b+1)/boxes].
+  std::vector<Overlap> out;
+  for (int i = 0; i < cells; ++i) {
+    const double a = static_cast<double>(i) / cells, b = static_cast<double>(i + 1) / cells;
+    for (int q = static_cast<int>(std::floor(a * boxes)); q < boxes && q < b * boxes; ++q) {
+      const double lo = std::max(a, static_cast<double>(q) / boxes);
+      const double hi = std::min(b, static_cast<double>(q + 1) / boxes);
+      if (hi > lo) out.push_back({i, q, (hi - lo) * boxes});
+    }
+  }
+  return out;
+}
+
+CoarseGrain::CoarseGrain(const Grid& g, int boxes_per_side)
+    : boxes_(boxes_per_side), x_(overlaps(g.nx, boxes_)), y_(overlaps(g.ny, boxes_)) {}
+
+double CoarseGrain::variance(const Grid& g, const double* nu) const {
+  const auto n = g.cells();
+  if (boxes_ == 0) {
+    double mean = 0.0, var = 0.0;
+    for (std::size_t k = 0; k < n; ++k) mean += nu[k];
+    mean /= static_cast<double>(n);
+    for (std::size_t k = 0; k < n; ++k) var += (nu[k] - mean) * (nu[k] - mean);
+    return var / static_cast<double>(n);
+  }
+  // Along x within each row, then along y.
+  const auto b = static_cast<std::size_t>(boxes_);
+  std::vector<double> rows(b * static_cast<std::size_t>(g.ny), 0.0), box(b * b, 0.0);
+  for (int j = 0; j < g.ny; ++j)
+    for (const auto& o : x_) rows[j * b + o.box] += o.weight * nu[g.index(o.cell, j)];
+  for (const auto& o : y_)
+    for (std::size_t q = 0; q < b; ++q) box[o.box * b + q] += o.weight * rows[o.cell * b + q];
+  double mean = 0.0, var = 0.0;
+  for (double v : box) mean += v;
+  mean /= static_cast<double>(b * b);
+  for (double v : box) var += (v - mean) * (v - mean);
+  return var / static_cast<double>(b * b);
+}
+
 Diagnostics diagnose(const RightHandSide& rhs, double tau, const std::vector<double>& y,
-                     const std::vector<int>& mode_indices) {
+                     const std::vector<int>& mode_indices, const CoarseGrain& coarse) {
   const auto& g = rhs.grid();
   const auto& L = rhs.layout();
   const auto n = g.cells();
@@ -66,6 +107,7 @@ Diagnostics diagnose(const RightHandSide& rhs, double tau, const std::vector<dou
   double var = 0.0;
   for (std::size_t k = 0; k < n; ++k) var += (c.nu[k] - mean_nu) * (c.nu[k] - mean_nu);
   d.density_variance = var / cells;
+  d.density_variance_cg = coarse.variance(g, y.data() + L.nu());
   // Wave vectors along x: sum each column first, then apply the column's phase.
   std::vector<double> col_r(static_cast<std::size_t>(g.nx), 0.0), col_x(col_r), col_y(col_r);
   if (!mode_indices.empty())

@@ -7,13 +7,15 @@ namespace viscogas::hydro {
 void Milestones::update(const Diagnostics& d) {
   if (std::isnan(energy0)) {
     energy0 = d.energy_hcs;
-    variance0 = d.density_variance;
+    variance0 = d.density_variance_cg;
   }
-  const double c = d.collisions, var = d.density_variance;
+  const double c = d.collisions, var = d.density_variance_cg;
   const double off = std::abs(d.energy_hcs / energy0 - 1.0);
   if (std::isnan(hcs_1pc) && off > 0.01) hcs_1pc = c;
   if (std::isnan(hcs_10pc) && off > 0.10) hcs_10pc = c;
-  if (std::isnan(clusters_form) && var > 10.0 * variance0 && var > 1e-3) clusters_form = c;
+  const bool above = std::isnan(variance_thermal) ? var > 10.0 * variance0 && var > 1e-3
+                                                  : var > 10.0 * variance_thermal;
+  if (std::isnan(clusters_form) && above) clusters_form = c;
   if (var > variance_peak) {
     variance_peak = var;
     variance_peak_at = c;
@@ -76,8 +78,11 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
       ++next_snapshot;
     }
   };
-  Diagnostics d = diagnose(rhs, tau, y, s.mode_indices);
+  const CoarseGrain coarse =
+      s.coarse_boxes > 0 ? CoarseGrain(rhs.grid(), s.coarse_boxes) : CoarseGrain();
+  Diagnostics d = diagnose(rhs, tau, y, s.mode_indices, coarse);
   if (!from) {
+    r.milestones.variance_thermal = s.coarse_thermal_variance;
     r.series.push_back(d);
     r.milestones.update(d);
     take_snapshots(y[L.clock()]);
@@ -122,12 +127,12 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
       const double collisions = y[L.clock()];
       const bool record = step % s.series_every == 0;
       if (!finite || !positive) {
-        r.series.push_back(diagnose(rhs, tau, y, s.mode_indices));
+        r.series.push_back(diagnose(rhs, tau, y, s.mode_indices, coarse));
         r.status =
             !finite ? "failed: non-finite state" : "failed: non-positive density or temperature";
         break;
       }
-      d = diagnose(rhs, tau, y, s.mode_indices);
+      d = diagnose(rhs, tau, y, s.mode_indices, coarse);
       r.milestones.update(d);
       const bool done = progress_of(d) >= 1.0 - 1e-14;
       const bool report = hooks.progress && hooks.progress_due && hooks.progress_due();
@@ -140,7 +145,7 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
   }
   // A completed run hands out its last checkpoint too: from it, it can be extended.
   if (r.status == "completed" && hooks.checkpoint) checkpoint();
-  if (r.series.back().tau != tau) r.series.push_back(diagnose(rhs, tau, y, s.mode_indices));
+  if (r.series.back().tau != tau) r.series.push_back(diagnose(rhs, tau, y, s.mode_indices, coarse));
   r.steps = stepper.steps();
   r.restarts = stepper.restarts();
   r.failed_steps = stepper.failed_steps();

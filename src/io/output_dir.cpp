@@ -4,6 +4,27 @@
 namespace viscogas::io {
 namespace fs = std::filesystem;
 
+namespace {
+
+// Why --force must not remove `dir` (empty: it may): the working directory or one of its
+// parents, or a directory that holds no viscogas output (case.toml, no subdirectory).
+std::string why_not_removable(const fs::path& dir) {
+  std::error_code ec;
+  const fs::path target = fs::weakly_canonical(dir, ec);
+  const fs::path cwd = fs::current_path(ec);
+  if (!ec) {
+    const auto rel = cwd.lexically_relative(target);
+    if (!rel.empty() && *rel.begin() != "..")
+      return "it is the current directory or one of its parents";
+  }
+  if (!fs::is_regular_file(dir / "case.toml")) return "it holds no case.toml";
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.is_directory()) return "it holds a directory (" + e.path().filename().string() + ")";
+  return "";
+}
+
+}  // namespace
+
 OutputDir::OutputDir(fs::path dir, bool force) : dir_(std::move(dir)) {
   std::error_code ec;
   if (fs::exists(dir_) && !fs::is_directory(dir_))
@@ -13,6 +34,11 @@ OutputDir::OutputDir(fs::path dir, bool force) : dir_(std::move(dir)) {
       throw OutputError(
           "output directory " + dir_.string() +
           " exists and is not empty; pass --force to replace it or --out to choose another");
+    const std::string why = why_not_removable(dir_);
+    if (!why.empty())
+      throw OutputError("--force replaces only the output directory of an earlier run, and " +
+                        dir_.string() + " is not one: " + why +
+                        "; nothing was removed. Choose another --out");
     fs::remove_all(dir_, ec);
     if (ec) throw OutputError("cannot remove " + dir_.string() + ": " + ec.message());
   }

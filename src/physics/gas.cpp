@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -61,6 +62,11 @@ double Gas::heat_capacity_p() const {
   return 1.0 + z * z / (z + phi_dz);
 }
 
+double Gas::structure_factor0() const {
+  const auto [z, phi_dz] = elastic_z(phi);
+  return 1.0 / (z + phi_dz);
+}
+
 double Gas::thermal_diffusivity() const {
   const double kappa0 = (2.0 / sigma) * std::sqrt(T0 / (pi * mass));
   return enskog_disk_transport(phi).kappa * kappa0 / (number_density() * heat_capacity_p());
@@ -72,6 +78,10 @@ double Gas::pressure(double T, double eps) const {
 
 double Gas::box_side(double N) const {
   return std::sqrt(N * pi * sigma * sigma / (4.0 * phi));
+}
+
+int coarse_boxes_per_side(double box_side, double length) {
+  return std::max(1, static_cast<int>(std::lround(box_side / length)));
 }
 
 }  // namespace viscogas::physics

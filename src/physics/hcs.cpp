@@ -16,11 +16,16 @@ double ModifiedHaffLaw::temperature_ratio(double t) const {
 double ModifiedHaffLaw::temperature_ratio_at_tau(double tau) const {
   return std::pow(1.0 + 0.4 * q0_ * delta_ * tau, -10.0);
 }
+// Written with expm1 and log1p: (1 + x)^a - 1 = expm1(a log1p(x)) keeps every digit as
+// delta -> 0 (tau0 -> infinity), where (1 + x)^a - 1 loses them all (gamma = 1e-12 gave
+// t = 15.375396 for the elastic 15.374774); at delta = 0 the elastic clock tau = 2 omega0 t.
 double ModifiedHaffLaw::tau_at_time(double t) const {
-  return 12.0 * omega0_ * tau0_ * (std::pow(1.0 + t / tau0_, 1.0 / 6.0) - 1.0);
+  if (delta_ == 0.0) return 2.0 * omega0_ * t;
+  return 12.0 * omega0_ * tau0_ * std::expm1(std::log1p(t / tau0_) / 6.0);
 }
 double ModifiedHaffLaw::time_at_tau(double tau) const {
-  return tau0_ * (std::pow(1.0 + tau / (12.0 * omega0_ * tau0_), 6.0) - 1.0);
+  if (delta_ == 0.0) return tau / (2.0 * omega0_);
+  return tau0_ * std::expm1(6.0 * std::log1p(tau / (12.0 * omega0_ * tau0_)));
 }
 double ModifiedHaffLaw::log_cooling_rate_at_tau(double tau) const {
   return -10.0 * 0.4 * q0_ * delta_ / (1.0 + 0.4 * q0_ * delta_ * tau);

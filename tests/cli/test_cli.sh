@@ -38,6 +38,27 @@ expect 2 "--set hydro.cfl=0.5: hydro.cfl: this key applies only when" -- "$bin" 
 expect 0 "note: output.snapshots: C = 800, 2000 after the end" -- "$bin" check md-quick --set md.end.value=500
 also "md-quick: ok"
 expect 2 "--set nonsense.key=1: nonsense: unknown key" -- "$bin" check md-quick --set nonsense.key=1
+# Case files that are not regular files are refused at once, saying what they are.
+mkfifo "$tmp/fifo"
+expect 2 "is a directory, not a case file" -- "$bin" check "$tmp/"
+expect 2 "is not a regular file (a device, FIFO or socket)" -- timeout 10 "$bin" check "$tmp/fifo"
+expect 2 "is not a regular file (a device, FIFO or socket)" -- timeout 10 "$bin" check /dev/zero
+head -c 2000000 /dev/zero | tr '\0' '#' > "$tmp/big.toml"
+expect 2 "2000000 bytes: too large for a case file (at most 1048576)" -- "$bin" check "$tmp/big.toml"
+# A run refused before it starts (here its initial state) leaves no directory behind.
+expect 1 "thermal noise drew a non-positive density" -- "$bin" run prl2004-hd --set hydro.nx=256 --set hydro.ny=256 --out "$tmp/refused"
+[ ! -e "$tmp/refused" ] || { echo "FAIL: a refused run left $tmp/refused"; fail=1; }
+# A case too large for the machine's memory is refused at validation, with the estimate.
+expect 2 "hydro.nx: 6.71e+07 cells need about 45.1 GB" -- env VISCOGAS_MAX_MEMORY_GB=20 "$bin" check prl2004-hd --set hydro.nx=8192 --set hydro.ny=8192
+also "more than VISCOGAS_MAX_MEMORY_GB = 20 (20 GB); set VISCOGAS_MAX_MEMORY_GB to try anyway"
+expect 2 "gas.N: 1e+12 disks need about 2.48e+05 GB (an estimate: docs/cases.md, \"Validation\"), more than this machine's memory" -- env -u VISCOGAS_MAX_MEMORY_GB "$bin" run md-quick --set gas.N=1000000000000 --out "$tmp/huge"
+[ ! -e "$tmp/huge" ] || { echo "FAIL: a refused run left $tmp/huge"; fail=1; }
+expect 2 "more than VISCOGAS_MAX_MEMORY_GB = 0.01 (0.01 GB)" -- env VISCOGAS_MAX_MEMORY_GB=0.01 "$bin" check md-quick
+expect 0 "prl2004-hd: ok" -- env VISCOGAS_MAX_MEMORY_GB=100 "$bin" check prl2004-hd --set hydro.nx=8192 --set hydro.ny=8192
+# One scalar or array per --set: no table (it replaced the whole section), no second line.
+expect 2 "set the keys of a table one by one (--set gas.KEY=VALUE)" -- "$bin" check md-quick --set 'gas={phi=0.3}'
+expect 2 "one key=value per --set: this one holds a line break" -- "$bin" check md-quick --set $'gas.phi=0.3\nmodule="md"'
+expect 0 "md-quick: ok" -- "$bin" check md-quick --set 'output.snapshots=[0.0, 100.0]'
 expect 2 "" -- "$bin" run
 expect 2 "" -- "$bin" frobnicate
 [ -e "$tmp/r" ] && { echo "FAIL: a rejected case created its output directory"; fail=1; }
@@ -49,6 +70,16 @@ expect 0 "" -- "$bin" run linear-shear --quiet --force --set linear.samples=11 -
 expect 2 "--resume is for md and hydro runs" -- "$bin" run linear-shear --resume "$tmp/r"
 expect 2 "--out excludes --resume" -- "$bin" run md-quick --resume "$tmp/r" --out "$tmp/o"
 expect 2 "--force excludes --resume" -- "$bin" run md-quick --resume "$tmp/r" --force
+# --force removes only an earlier run's directory: never the working directory, a parent of
+# it, or a directory without case.toml or with a subdirectory; nothing is removed then.
+mkdir -p "$tmp/mine/sub" && cp "$data/../../cases/linear-shear.toml" "$tmp/mine/c.toml"
+expect 2 "is not one: it is the current directory or one of its parents; nothing was removed" -- bash -c "cd '$tmp/mine' && '$bin' run c.toml --out . --force"
+expect 2 "it is the current directory or one of its parents" -- bash -c "cd '$tmp/mine/sub' && '$bin' run ../c.toml --out .. --force"
+expect 2 "it is the current directory or one of its parents" -- bash -c "cd '$tmp/mine' && '$bin' run c.toml --out ./ --force"
+expect 2 "it holds no case.toml" -- "$bin" run linear-shear --out "$tmp/mine" --force
+cp "$tmp/r/case.toml" "$tmp/mine/case.toml"
+expect 2 "it holds a directory (sub)" -- "$bin" run linear-shear --out "$tmp/mine" --force
+[ -f "$tmp/mine/c.toml" ] && [ -d "$tmp/mine/sub" ] || { echo "FAIL: --force removed a directory that is not a run's"; fail=1; }
 expect 2 "no checkpoint to resume from" -- "$bin" run md-elastic --resume "$tmp/r"
 expect 0 "collisions/s" -- "$bin" bench md --quick
 also "memory before: dependent loads"
@@ -114,6 +145,8 @@ expect 0 "" -- "$bin" run prl2004-hd --quiet --set gas.N=1000 --set hydro.nx=8 -
 expect 0 "md: E/E_HCS(t) peaks at" -- /usr/bin/python3 "$tools/compare_md_hydro.py" "$tmp/m" "$tmp/h8" --png "$tmp/cmp.png" --json "$tmp/cmp.json"
 also "    1e+01 |"
 also "(hydro, transport model prl2004)"
+also "cluster milestones (density variance over 2 x 2 boxes in md, 2 x 2 in hydro"
+also "  clusters_form            md "
 [ -s "$tmp/cmp.png" ] && [ -s "$tmp/cmp.json" ] || { echo "FAIL: compare_md_hydro.py wrote no PNG or JSON"; fail=1; }
 expect 1 "not of the same gas (gas.N = 1000 against 100000)" -- /usr/bin/python3 "$tools/compare_md_hydro.py" "$tmp/m" "$tmp/h"
 expect 1 "holds a run of the hydro module, not md" -- /usr/bin/python3 "$tools/compare_md_hydro.py" "$tmp/h8" "$tmp/h8"

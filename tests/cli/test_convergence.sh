@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # tools/convergence.py end to end: a tolerance study of linear-shear (differences fall with
 # rtol, about in proportion), a step study of ssp_rk3 on a smooth hydro flow (slope 3, the
-# method's order), the same with --jobs 2, a rerun that reuses the completed runs, and
-# refused input.
+# method's order), the same with --jobs 2, a grid study (hydro.n), a rerun that reuses the
+# completed runs, and refused input.
 # usage: test_convergence.sh VISCOGAS_BINARY
 set -euo pipefail
 bin="$1"
@@ -52,6 +52,34 @@ for x, y in zip(a["runs"], b["runs"], strict=True):
     assert x["steps"] == y["steps"] and x["max_difference"] == y["max_difference"], (x, y)
 PY
 grep -q "2 at a time, so the wall times share the machine" "$out/par.log" || fail "no note of --jobs: $(cat "$out/par.log")"
+
+# A grid study (hydro.n sets nx and ny) of hd-quick's gas from one thermal_modes field to
+# C = 300: every grid gets the same field, the milestones and E/E_HCS at fixed C are
+# compared, and the observed orders are printed.
+conv hd-quick "$out/grid" --vary hydro.n=16,32,64 --set 'hydro.initial.kind="thermal_modes"' \
+  --set hydro.end.value=300.0 --set 'output.snapshots=[]' > "$out/grid.log" ||
+  fail "grid study failed: $(cat "$out/grid.log")"
+/usr/bin/python3 - "$out/grid/convergence.json" <<'PY' || fail "grid convergence.json: $(cat "$out/grid.log")"
+import json, sys
+r = json.load(open(sys.argv[1]))
+nx = [json.load(open(run["dir"] + "/summary.json"))["grid"]["nx"] for run in r["runs"]]
+assert nx == [16, 32, 64], nx
+q = r["runs"][-1]["quantities"]
+for name in ("clusters_form", "density_variance_peak", "E_over_E_HCS at C=100",
+             "E_over_E_HCS at C=200"):
+    assert q.get(name) is not None, (name, q)
+assert r["observed_orders"]["ratio"] == 2.0, r["observed_orders"]
+assert "clusters_form" in r["observed_orders"]["orders"]
+# The time the clusters form converges: 32^2 and 64^2 within 2%, closer than 16^2 and 32^2.
+c = [run["quantities"]["clusters_form"] for run in r["runs"]]
+assert abs(c[1] - c[2]) < 0.02 * c[2] and abs(c[1] - c[2]) < abs(c[0] - c[1]), c
+PY
+grep -q "observed order" "$out/grid.log" || fail "no observed orders: $(cat "$out/grid.log")"
+[ -s "$out/grid/series.png" ] || fail "no series.png of the grid study"
+if conv hd-quick "$out/gridbad" --vary hydro.n=16,32 --set hydro.nx=8 > "$out/gridbad.log" 2>&1; then
+  fail "--set hydro.nx accepted beside --vary hydro.n"
+fi
+grep -q "do not --set hydro.nx, hydro.ny too" "$out/gridbad.log" || fail "message: $(cat "$out/gridbad.log")"
 
 conv linear-shear "$out/lin" --vary linear.rtol=1e-4,1e-6,1e-8,1e-10 > "$out/again.log" || fail "rerun failed"
 grep -q "linear.rtol=1e-6 (already completed)" "$out/again.log" || fail "a completed run was rerun"

@@ -63,3 +63,14 @@ TEST_CASE("heat mode of the elastic gas: isobaric density response, c_p and D_T"
   const Gas hot{.phi = 0.2, .sigma = 2.0, .mass = 1.0, .T0 = 4.0};
   CHECK_THAT(hot.thermal_diffusivity(), WithinRel(2.0 * 2.0 * g.thermal_diffusivity(), 1e-12));
 }
+
+TEST_CASE("structure factor S(0) of the elastic gas and the coarse-graining boxes", "[unit]") {
+  // S(0) = 1 / (d(phi Z)/d phi): 1 for the ideal gas; at phi = 0.2, Z + phi Z' = 1.570313 +
+  // 0.800781 (the centred difference above), S(0) = 0.421746 (issue 37 quotes 0.42).
+  CHECK_THAT((Gas{.phi = 1e-9}.structure_factor0()), WithinRel(1.0, 1e-8));
+  CHECK_THAT((Gas{.phi = 0.2}.structure_factor0()), WithinRel(0.421746, 1e-5));
+  // b = max(1, round(L / length)).
+  CHECK(viscogas::physics::coarse_boxes_per_side(626.657, 27.47) == 23);
+  CHECK(viscogas::physics::coarse_boxes_per_side(100.0, 500.0) == 1);
+  CHECK(viscogas::physics::coarse_boxes_per_side(100.0, 10.0) == 10);
+}

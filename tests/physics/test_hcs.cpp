@@ -78,3 +78,17 @@ TEST_CASE("Haff law: 1/t0 = (1 - eps^2) omega0 / 4, exponential in tau", "[unit]
   CHECK_THAT(h->temperature_ratio(t0), WithinRel(0.25, 1e-14));
   CHECK_THAT(h->temperature_ratio_at_tau(100.0), WithinRel(std::exp(-0.19 * 25.0), 1e-14));
 }
+
+TEST_CASE("modified Haff law: the clock is exact in the elastic limit", "[unit]") {
+  // delta -> 0: t(tau) -> tau / (2 omega0) to every digit (the cancellation in
+  // (1 + x)^6 - 1 gave 4e-5 relative at delta = 1e-12), and delta = 0 is the elastic clock.
+  const double omega0 = Gas{}.collision_frequency0();
+  for (double delta : {0.0, 1e-300, 1e-12, 1e-6}) {
+    const ModifiedHaffLaw h(omega0, 0.173, delta);
+    INFO("delta = " << delta);
+    // The first correction is relative 5 q0 delta tau / 2 ... of order delta tau.
+    const double tol = std::max(1e-15, 10.0 * delta * 30.0);
+    CHECK_THAT(h.time_at_tau(30.0), WithinRel(30.0 / (2.0 * omega0), tol));
+    CHECK_THAT(h.tau_at_time(h.time_at_tau(30.0)), WithinRel(30.0, 1e-14));
+  }
+}

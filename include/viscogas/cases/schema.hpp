@@ -65,6 +65,8 @@ void add_common_schema(Schema& s);
 void add_linear_schema(Schema& s);
 void add_hydro_schema(Schema& s);
 void add_md_schema(Schema& s);
+// The memory a run needs against the machine's (schema_memory.cpp).
+void add_memory_check(Schema& s);
 // <module>.transport.eta_scale and kappa_scale, of the same meaning in hydro and linear:
 // factors (> 0, default 1) on the transport model's eta and kappa. `scope` ends the
 // description's first clause (" everywhere" for hydro), `doc` says where the md's values are.

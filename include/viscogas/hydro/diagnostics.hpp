@@ -6,6 +6,8 @@
 //   in units of n_h v_T(T0) (l0/2)^2 (constant in exact arithmetic whatever T_h does).
 //   Fourier amplitude of field f for wave index (l, 0): 2 |(1/N) sum f e^{-i k x}|, so that
 //   f = A sin(k x) gives A. w_perp = w_y and w_par = w_x for wave vectors along x.
+//   density_variance_cg: var(nu) over the b x b boxes of a CoarseGrain (below), the cluster
+//   measure at a physical scale (the milestones, simulation.hpp); var(nu) over cells if none.
 
 #include <vector>
 #include <viscogas/hydro/rhs.hpp>
@@ -17,19 +19,41 @@ struct ModeAmplitudes {
   double rho, w_par, w_perp;
 };
 
+// Coarse-graining of nu to b x b equal square boxes of the periodic box
+// (physics::coarse_boxes_per_side): a box's mean is the exact average over it of the cells'
+// piecewise-constant nu (a cell cut by a box edge counts by its overlap), so the boxes mean
+// the same length on every grid, and in the md (disks counted per box).
+class CoarseGrain {
+ public:
+  CoarseGrain() = default;  // none: variance() is over the cells
+  CoarseGrain(const Grid& g, int boxes_per_side);
+  int boxes() const { return boxes_; }
+  double variance(const Grid& g, const double* nu) const;
+
+ private:
+  struct Overlap {
+    int cell, box;
+    double weight;  // overlap length / box side
+  };
+  static std::vector<Overlap> overlaps(int cells, int boxes);
+  int boxes_ = 0;
+  std::vector<Overlap> x_, y_;
+};
+
 struct Diagnostics {
   double tau = 0, collisions = 0, time = 0, t_h_ratio = 1;
   double energy_hcs = 0;  // E / E_HCS
   double mass = 0, momentum_x = 0, momentum_y = 0;
   double nu_min = 0, nu_max = 0, theta_min = 0, theta_max = 0;
-  double density_variance = 0;  // var(nu) over cells
+  double density_variance = 0;     // var(nu) over cells
+  double density_variance_cg = 0;  // var(nu) over the coarse-graining boxes
   double mean_theta = 0;        // sum nu Theta / sum nu
   bool finite = true;
   std::vector<ModeAmplitudes> modes;
 };
 
 Diagnostics diagnose(const RightHandSide& rhs, double tau, const std::vector<double>& y,
-                     const std::vector<int>& mode_indices);
+                     const std::vector<int>& mode_indices, const CoarseGrain& coarse = {});
 
 // Cell-centred fields for snapshots: nu, Theta, w_x, w_y (face values averaged to centres).
 struct CentredFields {

@@ -20,6 +20,10 @@ struct RunSettings {
   int series_every = 1;                     // record every n-th step (and the first and last)
   std::vector<double> snapshot_collisions;  // taken at the first step reaching each
   std::vector<int> mode_indices;            // Fourier amplitudes in the time series
+  // The cluster measures' coarse-graining (diagnostics.hpp; 0: over cells) and the
+  // equilibrium variance of its boxes' nu, S(0) / (disks per box) (NaN: not known).
+  int coarse_boxes = 0;
+  double coarse_thermal_variance = NAN;
   long max_steps = 100000000;
 };
 
@@ -30,11 +34,14 @@ struct Snapshot {
 
 // What the run summary reports of the whole run, tracked at every step (not only at the
 // recorded rows, whose spacing is output.series_every steps): collisions per particle at
-// which E/E_HCS first leaves its initial value by 1% and 10%, the density variance first
-// exceeds 10x its initial value and 1e-3 (clusters form), peaks, and stays below 10% of its
-// peak from there to the end (clusters dissolved); the extremes of nu and Theta. NaN: never.
+// which E/E_HCS first leaves its initial value by 1% and 10%; at which the coarse-grained
+// density variance (Diagnostics::density_variance_cg) first exceeds 10x its equilibrium
+// value `variance_thermal` (clusters form; without one, 10x its initial value and 1e-3),
+// peaks, and stays below 10% of its peak from there to the end (clusters dissolved); the
+// extremes of nu and Theta. NaN: never.
 struct Milestones {
   double energy0 = NAN, variance0 = NAN;  // at the start
+  double variance_thermal = NAN;
   double hcs_1pc = NAN, hcs_10pc = NAN, clusters_form = NAN;
   double variance_peak = 0.0, variance_peak_at = NAN;
   double clusters_dissolved = NAN;  // the first step below 10% of the peak after the last above

@@ -17,7 +17,9 @@ class OutputError : public std::runtime_error {
 class OutputDir {
  public:
   // Creates dir (and parents). If it exists and is not empty: throws OutputError unless
-  // force, in which case its previous contents are removed.
+  // force, in which case its previous contents are removed: only if it holds an earlier
+  // run (case.toml, no subdirectory) and is neither the working directory nor a parent of it
+  // (OutputError otherwise, nothing removed).
   OutputDir(std::filesystem::path dir, bool force);
   // An existing run directory, kept as it is (to resume a run).
   static OutputDir existing(std::filesystem::path dir);

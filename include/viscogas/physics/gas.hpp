@@ -34,6 +34,12 @@ struct Gas {
   // c_v = 1, k_B = 1; c_p - c_v = (T/n^2) (dP/dT)_n^2 / (dP/dn)_T).
   double isobaric_density_response() const;
   double heat_capacity_p() const;
+  // Static structure factor at long wavelengths (k sigma -> 0) of the elastic hard-disk gas,
+  // S(0) = (d(beta P)/dn)_T^(-1) = 1 / (Z + phi Z') (the compressibility equation, Hansen and
+  // McDonald, "Theory of Simple Liquids", Sect. 2.4), with Henderson's Z: the
+  // variance of the number of disks in a region much larger than sigma is S(0) times its
+  // mean. 0.4217 at phi = 0.2.
+  double structure_factor0() const;
   // D_T = kappa / (n c_p) at T0, kappa dense Enskog's (enskog_disk_transport): a heat mode
   // of wavenumber k decays at D_T k^2.
   double thermal_diffusivity() const;
@@ -41,6 +47,11 @@ struct Gas {
   // Side of the periodic square box holding N disks at packing fraction phi.
   double box_side(double N) const;
 };
+
+// Coarse-graining at a physical scale (the cluster milestones of hydro and md): the box of
+// side L is divided into b x b square boxes, b = max(1, round(L / length)), so that every
+// grid, and the md's disks, are averaged over the same boxes.
+int coarse_boxes_per_side(double box_side, double length);
 
 // Contact value g2(phi) on its own, for local densities (hydro uses phi(n)).
 double contact_value_g2(double phi);
