@@ -40,9 +40,13 @@ set_tests_properties("cli: every case in cases/ validates" PROPERTIES LABELS cli
 add_test(NAME "cli: tools/md_ensemble.py runs, summarises and resumes seeds"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_md_ensemble.sh $<TARGET_FILE:viscogas>)
 set_tests_properties("cli: tools/md_ensemble.py runs, summarises and resumes seeds" PROPERTIES LABELS cli)
-add_test(NAME "cli: tools/convergence.py runs tolerance and step studies"
+add_test(NAME "cli: tools/convergence.py runs tolerance, step and grid studies"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_convergence.sh $<TARGET_FILE:viscogas>)
-set_tests_properties("cli: tools/convergence.py runs tolerance and step studies" PROPERTIES LABELS cli)
+set_tests_properties("cli: tools/convergence.py runs tolerance, step and grid studies" PROPERTIES LABELS cli)
+add_test(NAME "robustness: damaged checkpoints are refused with exit 2, naming what is wrong"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_checkpoints.sh $<TARGET_FILE:viscogas>)
+set_tests_properties("robustness: damaged checkpoints are refused with exit 2, naming what is wrong"
+                     PROPERTIES LABELS robustness)
 add_test(NAME "cli: tools/md_transport.py's fits recover a heat mode under a sound wave and a line in ln(1/k)"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_md_transport_fit.sh)
 set_tests_properties("cli: tools/md_transport.py's fits recover a heat mode under a sound wave and a line in ln(1/k)"

@@ -349,9 +349,10 @@ def plot_series(case, key, runs, png):
     a1.set_ylabel("E / E_HCS")
     a1.legend(fontsize=8)
     a2.set_xlabel("collisions per particle C")
-    a2.set_ylabel("density variance, coarse-grained (output.coarse_grain)")
+    a2.set_ylabel("coarse-grained density variance")
     a2.legend(fontsize=8)
-    fig.suptitle(f"{case}: {key}", fontsize=10)
+    fig.suptitle(f"{case}: E/E_HCS and the density variance over output.coarse_grain boxes, "
+                 f"{key} varied", fontsize=10)
     fig.tight_layout()
     fig.savefig(png, dpi=130)
 

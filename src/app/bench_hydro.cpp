@@ -20,8 +20,9 @@ int bench_hydro(bool quick) {
   fmt::print("{:>8} {:>10} {:>14} {:>16} {:>14}\n", "grid", "cells", "RHS evals/s", "cells/s",
              "ns/cell/eval");
   for (int n : {50, 128, 256, 512}) {
-    // Noise scaled to 0.05 of thermal: at 512^2 a cell holds 0.4 disks, and noise of
-    // that size would draw negative densities (throughput does not depend on it).
+    // Thermal fluctuations scaled to 0.05 (throughput does not depend on them; with the
+    // cell-by-cell noise, at 512^2 a cell holds 0.4 disks, and full noise would draw
+    // negative densities).
     const auto c = cases::load_case("prl2004-hd",
                                     {fmt::format("hydro.nx={}", n), fmt::format("hydro.ny={}", n),
                                      "hydro.initial.noise_scale=0.05"});

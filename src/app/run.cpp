@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cstring>
+#include <fstream>
 #include <iterator>
 #include <optional>
+#include <sstream>
 #include <viscogas/app/run.hpp>
 #include <viscogas/io/binary.hpp>
 #include <viscogas/io/output_dir.hpp>
@@ -45,6 +47,18 @@ std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&ma
   if (!i || (std::memcmp(word, magic, 8) != 0 && !old_format))
     throw cases::CaseError({{file.string(), "", "not a viscogas " + kind + " checkpoint"}});
   if (is_older) *is_older = old_format;
+  if (!old_format) {  // the current formats end with a checksum of all before it
+    const auto size = std::filesystem::file_size(file);
+    std::string bytes(size, '\0');
+    std::ifstream all(file, std::ios::binary);
+    all.read(bytes.data(), static_cast<std::streamsize>(size));
+    std::uint64_t stored = 0;
+    if (size >= 16) std::memcpy(&stored, bytes.data() + size - 8, 8);
+    if (!all || size < 16 || io::fnv1a64(bytes.data(), size - 8) != stored)
+      throw cases::CaseError({{file.string(), "",
+                               "corrupt checkpoint: its checksum does not match (the file was "
+                               "damaged or changed after it was written)"}});
+  }
   if (extends) extends->reset();
   const std::string stored = io::get_string(i);
   if (stored != c.to_toml()) {
@@ -117,11 +131,15 @@ std::string check_extension(const cases::CaseDocument& c, const cases::CaseDocum
 
 void save_checkpoint(const io::OutputDir& od, const char (&magic)[8], const std::string& case_text,
                      const std::function<void(std::ostream&)>& body) {
+  std::ostringstream b(std::ios::binary);
+  b.write(magic, 8);
+  io::put_string(b, case_text);
+  body(b);
+  const std::string bytes = std::move(b).str();
   {
     std::ofstream o(od.partial("checkpoint.bin"), std::ios::binary);
-    o.write(magic, 8);
-    io::put_string(o, case_text);
-    body(o);
+    o.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    io::put(o, io::fnv1a64(bytes.data(), bytes.size()));
     if (!o) throw io::OutputError("cannot write " + od.partial("checkpoint.bin").string());
   }
   od.commit("checkpoint.bin");

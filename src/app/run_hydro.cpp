@@ -129,8 +129,9 @@ hydro::RunCheckpoint read_hydro_checkpoint(const std::filesystem::path& dir,
   get_vec(i, k.y);
   get(i, k.milestones);
   get(i, k.stepper.steps), get(i, k.stepper.restarts), get(i, k.stepper.failed);
-  std::uint64_t n = 0;
-  get(i, n);
+  // Counts bounded by the bytes left (io/binary.hpp): a name's length and a value, 16 bytes
+  // at least; a row, its scalars; a snapshot, its two times and four lengths.
+  std::uint64_t n = io::get_count(i, 16);
   for (std::uint64_t q = 0; q < n && i; ++q) {
     std::string name = get_string(i);
     long value = 0;
@@ -138,23 +139,48 @@ hydro::RunCheckpoint read_hydro_checkpoint(const std::filesystem::path& dir,
     k.stepper.counters.emplace_back(std::move(name), value);
   }
   get_vec(i, k.stepper.history);
-  n = 0;
-  get(i, n);
-  if (n > (1ull << 34)) throw cases::CaseError({{file.string(), "", "corrupt checkpoint"}});
+  n = io::get_count(i, sizeof(kRowFields) / sizeof(kRowFields[0]) * sizeof(double));
   k.series.resize(n);
   for (auto& d : k.series) get_diagnostics(i, d);
-  n = 0;
-  get(i, n);
-  if (n > (1ull << 20)) throw cases::CaseError({{file.string(), "", "corrupt checkpoint"}});
+  n = io::get_count(i, 6 * sizeof(double));
   k.snapshots.resize(n);
   for (auto& sn : k.snapshots) {
     get(i, sn.tau), get(i, sn.collisions);
     get_vec(i, sn.fields.nu), get_vec(i, sn.fields.theta), get_vec(i, sn.fields.wx),
         get_vec(i, sn.fields.wy);
   }
-  if (!i) throw cases::CaseError({{file.string(), "", "truncated checkpoint"}});
+  if (!i) throw cases::CaseError({{file.string(), "", "truncated or corrupt checkpoint"}});
+  if (k.series.empty())
+    throw cases::CaseError({{file.string(), "", "corrupt checkpoint: no time-series row"}});
   return k;
 }
+
+namespace {
+// The state and clock of a checkpoint, checked before a run continues from it: CaseError
+// naming the first thing that is wrong.
+void check_hydro_checkpoint(const hydro::RunCheckpoint& k, const hydro::StateLayout& L,
+                            const std::string& file) {
+  auto refuse = [&](const std::string& what) {
+    throw cases::CaseError({{file, "", "corrupt checkpoint: " + what}});
+  };
+  if (!std::isfinite(k.tau) || k.tau < 0) refuse(fmt::format("tau = {}", k.tau));
+  if (k.step < 0) refuse(fmt::format("step = {}", k.step));
+  const double clock = k.y[L.clock()];
+  if (!std::isfinite(clock) || clock < 0) refuse(fmt::format("collisions per particle C = {}", clock));
+  if (k.tau < k.series.back().tau || clock < k.series.back().collisions)
+    refuse(fmt::format("the state (tau = {}, C = {}) lies before its last series row (tau = {}, "
+                       "C = {})",
+                       k.tau, clock, k.series.back().tau, k.series.back().collisions));
+  const char* names[] = {"nu", "p_x", "p_y", "Theta"};
+  for (std::size_t f = 0; f < 4; ++f)
+    for (std::size_t c = 0; c < L.n; ++c) {
+      const double v = k.y[f * L.n + c];
+      const bool positive = f == 1 || f == 2 || v > 0.0;
+      if (!std::isfinite(v) || !positive)
+        refuse(fmt::format("{} = {} in cell {} of {}", names[f], v, c, L.n));
+    }
+}
+}  // namespace
 
 HydroProblem::HydroProblem(const cases::CaseDocument& c) {
   gas = cases::make_gas(c);
@@ -238,6 +264,8 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
   if (from && from->y.size() != size)
     throw cases::CaseError({{od.final_path("checkpoint.bin").string(), "",
                              "the checkpoint's state does not fit the case's grid"}});
+  if (from)
+    check_hydro_checkpoint(*from, p.rhs->layout(), od.final_path("checkpoint.bin").string());
   // A checkpoint of a case that differs in kExtensionKeys: the run is extended.
   Extension ext;
   std::string change;  // what the extension changes, for the report on stderr
@@ -395,6 +423,10 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
   j["snapshots_not_reached"] =
       snapshots_not_reached(c, r.snapshots.size(), r.status, f.collisions, opts);
 
+  // summary.json goes first and comes back last: a run killed between the two leaves no
+  // summary that contradicts results.h5 (a resumed run's old "interrupted" beside a new
+  // "completed"), only its checkpoint, from which --resume writes both again.
+  std::filesystem::remove(od.final_path("summary.json"));
   if (c.get_bool("output.hdf5")) {
     {
       io::Hdf5File h5(od.partial("results.h5"));

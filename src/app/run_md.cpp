@@ -162,6 +162,62 @@ void write_checkpoint(const io::OutputDir& od, const std::string& case_text,
   });
 }
 
+// The engine state of a checkpoint, checked before a run continues from it: as many disks as
+// the case has, finite, inside the box, not overlapping (when they stand at one time, as a
+// checkpoint's do), a finite positive velocity scale and clock. CaseError naming the first
+// thing that is wrong.
+void check_md_state(const md::EngineState& e, const cases::CaseDocument& c,
+                    const std::string& file) {
+  auto refuse = [&](const std::string& what) {
+    throw cases::CaseError({{file, "", "corrupt checkpoint: " + what}});
+  };
+  const physics::Gas gas = cases::make_gas(c);
+  const auto n = static_cast<std::size_t>(c.get_int("gas.N"));
+  const double L = gas.box_side(static_cast<double>(n));
+  if (e.disks.size() != n || e.counts.size() != n)
+    refuse(fmt::format("{} disks and {} collision counts for gas.N = {}", e.disks.size(),
+                       e.counts.size(), n));
+  if (!(std::isfinite(e.scale) && e.scale > 0)) refuse(fmt::format("velocity scale {}", e.scale));
+  if (!(std::isfinite(e.time_before) && e.time_before >= 0))
+    refuse(fmt::format("time {}", e.time_before));
+  bool one_time = true;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& d = e.disks[k];
+    if (!(std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.ux) && std::isfinite(d.uy) &&
+          std::isfinite(d.t)))
+      refuse(fmt::format("disk {}: x = {}, y = {}, u = ({}, {}), t = {}", k, d.x, d.y, d.ux, d.uy,
+                         d.t));
+    if (d.x < 0 || d.x > L || d.y < 0 || d.y > L)
+      refuse(fmt::format("disk {} at ({}, {}), outside the box [0, {:.6g}]", k, d.x, d.y, L));
+    one_time = one_time && d.t == e.disks[0].t;
+  }
+  if (!one_time) return;
+  // Overlaps: disks binned in cells at least sigma wide; each against its 3 x 3 cells.
+  const int m = std::max(1, static_cast<int>(L / gas.sigma));
+  const double w = L / m;
+  std::vector<std::vector<std::size_t>> cells(static_cast<std::size_t>(m) * m);
+  auto cell = [&](double v) { return std::min(m - 1, static_cast<int>(v / w)); };
+  for (std::size_t k = 0; k < n; ++k)
+    cells[static_cast<std::size_t>(cell(e.disks[k].y)) * m + cell(e.disks[k].x)].push_back(k);
+  const double s2 = gas.sigma * gas.sigma * (1.0 - 1e-9);  // contact within round-off is allowed
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& a = e.disks[k];
+    const int ci = cell(a.x), cj = cell(a.y);
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di) {
+        const int i2 = (ci + di + m) % m, j2 = (cj + dj + m) % m;
+        for (std::size_t q : cells[static_cast<std::size_t>(j2) * m + i2]) {
+          if (q <= k) continue;
+          double dx = std::abs(e.disks[q].x - a.x), dy = std::abs(e.disks[q].y - a.y);
+          dx = std::min(dx, L - dx), dy = std::min(dy, L - dy);
+          if (dx * dx + dy * dy < s2)
+            refuse(fmt::format("disks {} and {} overlap (centres {:.6g} sigma apart)", k, q,
+                               std::sqrt(dx * dx + dy * dy) / gas.sigma));
+        }
+      }
+  }
+}
+
 // `extends`: as for open_checkpoint (the checkpoint's case, if the run extends it).
 void read_checkpoint(const std::filesystem::path& file, const cases::CaseDocument& c,
                      md::EngineState& e, RunnerState& r,
@@ -180,8 +236,9 @@ void read_checkpoint(const std::filesystem::path& file, const cases::CaseDocumen
   get(i, r.last_virial), get(i, r.last_time);
   r.wall_seconds = 0;
   if (!format3) get(i, r.wall_seconds);
-  std::uint64_t n = 0;
-  get(i, n);
+  // Counts bounded by the bytes left (io/binary.hpp): a row holds 10 doubles and 3 lengths at
+  // least, a snapshot 2 doubles and 8 lengths.
+  std::uint64_t n = io::get_count(i, 13 * sizeof(double));
   r.rows.resize(n);
   for (auto& row : r.rows) {
     get(i, row.collisions), get(i, row.time), get(i, row.energy), get(i, row.hcs_collisions);
@@ -191,7 +248,7 @@ void read_checkpoint(const std::filesystem::path& file, const cases::CaseDocumen
     if (!is_older) get(i, row.density_variance_cg);
     get_vec(i, row.rho), get_vec(i, row.wpar), get_vec(i, row.wperp);
   }
-  get(i, n);
+  n = io::get_count(i, 10 * sizeof(double));
   r.snapshots.resize(n);
   for (auto& s : r.snapshots) {
     get(i, s.collisions), get(i, s.time);
@@ -202,8 +259,9 @@ void read_checkpoint(const std::filesystem::path& file, const cases::CaseDocumen
     get(i, e.heat);
     get_vec(i, r.heat_samples);
   }
-  if (!i) throw cases::CaseError({{file.string(), "", "truncated checkpoint"}});
+  if (!i) throw cases::CaseError({{file.string(), "", "truncated or corrupt checkpoint"}});
   if (r.rows.empty()) throw cases::CaseError({{file.string(), "", "checkpoint without a row"}});
+  check_md_state(e, c, file.string());
 }
 
 // summary.json's "resumed" for a run of case c resumed from a checkpoint whose outputs so
@@ -496,6 +554,10 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
   j["min_separation_over_sigma"] = e.min_separation();
   if (heat_interval > 0)
     j["heat_moment"] = {{"interval", heat_interval}, {"samples", rs.heat_samples.size() / 2}};
+  // summary.json goes first and comes back last: a run killed between the two leaves no
+  // summary that contradicts results.h5 (a resumed run's old "interrupted" beside a new
+  // "completed"), only its checkpoint, from which --resume writes both again.
+  std::filesystem::remove(od.final_path("summary.json"));
   if (c.get_bool("output.hdf5")) {
     {
       io::Hdf5File h5(od.partial("results.h5"));

@@ -90,7 +90,7 @@ TEST_CASE("hydro milestones follow every step, whatever output.series_every", "[
     const fs::path out = fs::temp_directory_path() / (std::string("viscogas-test-every-") + every);
     fs::remove_all(out);
     const auto c = cases::load_case(
-        "prl2004-hd", {"hydro.nx=16", "hydro.ny=16", "hydro.end.value=1500.0",
+        "prl2004-hd", {"hydro.nx=16", "hydro.ny=16", "hydro.initial.cutoff=100.0", "hydro.end.value=1500.0",
                        std::string("output.series_every=") + every, "output.snapshots=[]"});
     app::run_case(c, {out, false, true, "test"});
     std::ifstream in(out / "summary.json");

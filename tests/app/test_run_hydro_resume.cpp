@@ -72,7 +72,7 @@ TEST_CASE("hydro run continued from its checkpoint repeats the uninterrupted run
   for (const char* method : {"ssp_rk3", "ssp_rk54", "tvd_ms4"}) {
     INFO(method);
     const auto c = cases::load_case(
-        "prl2004-hd", {"hydro.nx=12", "hydro.ny=12", "hydro.end.value=2000.0",
+        "prl2004-hd", {"hydro.nx=12", "hydro.ny=12", "hydro.initial.cutoff=100.0", "hydro.end.value=2000.0",
                        std::string("hydro.integrator=\"") + method + "\"",
                        "output.snapshots=[0.0, 50.0, 1500.0]", "output.modes=[1, 2]"});
     const Parts p = run_in_parts(c, 437);
@@ -151,7 +151,8 @@ TEST_CASE("hydro run extended by --resume with a later end repeats the longer ru
   auto paper = [](const char* unit, const char* end, const char* snapshots) {
     return cases::load_case(
         "prl2004-hd",
-        {"hydro.nx=12", "hydro.ny=12", std::string("hydro.end.unit=\"") + unit + "\"",
+        {"hydro.nx=12", "hydro.ny=12", "hydro.initial.cutoff=100.0",
+         std::string("hydro.end.unit=\"") + unit + "\"",
          std::string("hydro.end.value=") + end, std::string("output.snapshots=") + snapshots});
   };
   auto summary = [](const fs::path& dir) {
@@ -176,9 +177,10 @@ TEST_CASE("hydro run extended by --resume with a later end repeats the longer ru
   CHECK(ja["resumed"]["exact"] == true);
   // Refused: an earlier end; another grid.
   CHECK_THROWS_WITH(app::run_case(paper("collisions", "500.0", "[0.0, 50.0, 500.0]"), resume),
-                    Catch::Contains("hydro.end.value: 500 is before the checkpoint, at C = 601.4"));
+                    Catch::Contains("hydro.end.value: 500 is before the checkpoint, at C = 600.6"));
   auto other =
-      cases::load_case("prl2004-hd", {"hydro.nx=16", "hydro.ny=12", "hydro.end.value=900.0",
+      cases::load_case("prl2004-hd", {"hydro.nx=16", "hydro.ny=12", "hydro.initial.cutoff=100.0",
+                                      "hydro.end.value=900.0",
                                       "output.snapshots=[0.0, 50.0, 500.0]"});
   CHECK_THROWS_WITH(app::run_case(other, resume), Catch::Contains("(hydro.nx differs)"));
   // An end in tau shortens the last step to land on it: extended from there, the steps are

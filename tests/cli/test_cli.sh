@@ -46,7 +46,7 @@ expect 2 "is not a regular file (a device, FIFO or socket)" -- timeout 10 "$bin"
 head -c 2000000 /dev/zero | tr '\0' '#' > "$tmp/big.toml"
 expect 2 "2000000 bytes: too large for a case file (at most 1048576)" -- "$bin" check "$tmp/big.toml"
 # A run refused before it starts (here its initial state) leaves no directory behind.
-expect 1 "thermal noise drew a non-positive density" -- "$bin" run prl2004-hd --set hydro.nx=256 --set hydro.ny=256 --out "$tmp/refused"
+expect 1 "thermal noise drew a non-positive density" -- "$bin" run prl2004-hd --set hydro.initial.kind=thermal_noise --set hydro.nx=256 --set hydro.ny=256 --out "$tmp/refused"
 [ ! -e "$tmp/refused" ] || { echo "FAIL: a refused run left $tmp/refused"; fail=1; }
 # A case too large for the machine's memory is refused at validation, with the estimate.
 expect 2 "hydro.nx: 6.71e+07 cells need about 45.1 GB" -- env VISCOGAS_MAX_MEMORY_GB=20 "$bin" check prl2004-hd --set hydro.nx=8192 --set hydro.ny=8192
@@ -85,7 +85,7 @@ expect 0 "collisions/s" -- "$bin" bench md --quick
 also "memory before: dependent loads"
 # hydro: SIGINT checkpoints a run (exit status 130, status "interrupted"), and --resume
 # continues it to the end. The signal goes once the run has started (case.toml written).
-h=(--set hydro.nx=24 --set hydro.ny=24)
+h=(--set hydro.nx=24 --set hydro.ny=24 --set hydro.initial.cutoff=50.0)
 "$bin" run prl2004-hd "${h[@]}" --out "$tmp/h" >"$tmp/h.log" 2>&1 &
 pid=$!
 for _ in $(seq 200); do [ -e "$tmp/h/case.toml" ] && break; sleep 0.1; done
@@ -97,7 +97,7 @@ rc=$?
 [ -e "$tmp/h/checkpoint.bin" ] || { echo "FAIL: interrupted hydro run left no checkpoint.bin"; fail=1; }
 grep -q '"status": "interrupted"' "$tmp/h/summary.json" || { echo "FAIL: summary.json not marked interrupted"; fail=1; }
 grep -q "viscogas: stop requested; the run stops at its next resumable point" "$tmp/h.log" || { echo "FAIL: the stop request was not acknowledged on stderr"; cat "$tmp/h.log"; fail=1; }
-expect 2 "different resolved case" -- "$bin" run prl2004-hd --set hydro.nx=24 --set hydro.ny=24 --set seed=2 --resume "$tmp/h"
+expect 2 "different resolved case" -- "$bin" run prl2004-hd --set hydro.nx=24 --set hydro.ny=24 --set hydro.initial.cutoff=50.0 --set seed=2 --resume "$tmp/h"
 expect 0 "resuming at C =" -- "$bin" run prl2004-hd "${h[@]}" --resume "$tmp/h"
 also "completed after"
 grep -q '"status": "completed"' "$tmp/h/summary.json" || { echo "FAIL: resumed hydro run not completed"; fail=1; }

@@ -45,7 +45,12 @@ for c in $("$bin" list | awk '{print $1}'); do
     md)
       set -- --set md.end.value=5
       if [ "$c" = prl2004-md ]; then set -- "$@" --set gas.N=20000; fi ;;
-    hydro) set -- --set hydro.end.value=10 --set hydro.nx=16 --set hydro.ny=16 ;;
+    hydro)
+      set -- --set hydro.end.value=10 --set hydro.nx=16 --set hydro.ny=16
+      # thermal_modes down to 25 l0 need more than 16 cells in the paper's box: fewer modes.
+      if "$bin" show "$c" | grep -q '^kind = "thermal_modes"'; then
+        set -- "$@" --set hydro.initial.cutoff=100.0
+      fi ;;
     *) set -- ;;
   esac
   memcheck "$c" run "$c" --out "$out/$c" --force --quiet "$@"
