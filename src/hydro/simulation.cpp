@@ -1,5 +1,7 @@
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <viscogas/hydro/simulation.hpp>
 
 namespace viscogas::hydro {
@@ -30,6 +32,39 @@ void Milestones::update(const Diagnostics& d) {
   nu_max = std::max(nu_max, d.nu_max);
   theta_min = std::min(theta_min, d.theta_min);
 }
+
+namespace {
+// The status of a run whose step from `last` (the diagnostics of the last finite state) to
+// tau left y non-finite or non-positive: the first offending cell, field and value, when,
+// and the last finite state's extremes.
+std::string failure_report(const RightHandSide& rhs, const std::vector<double>& y, double tau,
+                           const Diagnostics& last) {
+  const auto& L = rhs.layout();
+  const auto& g = rhs.grid();
+  const char* names[] = {"nu", "p_x", "p_y", "Theta"};
+  std::string what = "failed: ";
+  for (std::size_t f = 0; f < 4; ++f)
+    for (std::size_t k = 0; k < L.n; ++k) {
+      const double v = y[f * L.n + k];
+      const bool bad = !std::isfinite(v) || ((f == 0 || f == 3) && v <= 0.0);
+      if (!bad) continue;
+      char buf[512];
+      std::snprintf(buf, sizeof buf,
+                    "%s: %s = %.6g in cell (%zu, %zu) in the step from tau = %.8g, C = %.8g to "
+                    "tau = %.8g; the last finite state had nu in [%.4g, %.4g], Theta in [%.4g, "
+                    "%.4g]%s",
+                    std::isfinite(v) ? "non-positive density or temperature" : "non-finite state",
+                    names[f], v, k % static_cast<std::size_t>(g.nx),
+                    k / static_cast<std::size_t>(g.nx), last.tau, last.collisions, tau,
+                    last.nu_min, last.nu_max, last.theta_min, last.theta_max,
+                    last.nu_max * rhs.transport().packing_fraction() > 0.9069
+                        ? " (local packing above close packing, 0.9069: outside the model's range)"
+                        : "");
+      return what + buf;
+    }
+  return what + "non-finite state (the clock)";
+}
+}  // namespace
 
 RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, const RunSettings& s,
               const RunHooks& hooks, const RunCheckpoint* from) {
@@ -101,6 +136,7 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
     tau_end = hi;
   }
   if (hooks.progress_start) hooks.progress_start(progress_of(d));
+  bool failed = false;  // by a non-finite or non-positive state: y is not the series' end
   try {
     while (progress_of(d) < 1.0 - 1e-14) {
       if (hooks.should_stop && hooks.should_stop()) {
@@ -127,9 +163,11 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
       const double collisions = y[L.clock()];
       const bool record = step % s.series_every == 0;
       if (!finite || !positive) {
-        r.series.push_back(diagnose(rhs, tau, y, s.mode_indices, coarse));
-        r.status =
-            !finite ? "failed: non-finite state" : "failed: non-positive density or temperature";
+        // Say what, where and when; the series and extremes end with the last finite state,
+        // the previous step's (d), as the milestones already do.
+        r.status = failure_report(rhs, y, tau, d);
+        if (r.series.back().tau != d.tau) r.series.push_back(d);
+        failed = true;
         break;
       }
       d = diagnose(rhs, tau, y, s.mode_indices, coarse);
@@ -145,7 +183,8 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
   }
   // A completed run hands out its last checkpoint too: from it, it can be extended.
   if (r.status == "completed" && hooks.checkpoint) checkpoint();
-  if (r.series.back().tau != tau) r.series.push_back(diagnose(rhs, tau, y, s.mode_indices, coarse));
+  if (!failed && r.series.back().tau != tau)
+    r.series.push_back(diagnose(rhs, tau, y, s.mode_indices, coarse));
   r.steps = stepper.steps();
   r.restarts = stepper.restarts();
   r.failed_steps = stepper.failed_steps();

@@ -48,6 +48,29 @@ expect 2 "2000000 bytes: too large for a case file (at most 1048576)" -- "$bin" 
 # A run refused before it starts (here its initial state) leaves no directory behind.
 expect 1 "thermal noise drew a non-positive density" -- "$bin" run prl2004-hd --set hydro.initial.kind=thermal_noise --set hydro.nx=256 --set hydro.ny=256 --out "$tmp/refused"
 [ ! -e "$tmp/refused" ] || { echo "FAIL: a refused run left $tmp/refused"; fail=1; }
+# A hydro failure says what, where and when, and the outputs end with the last finite state
+# (8 x 8 cells of the paper's gas fail near C = 350).
+expect 1 "failed: non-finite state: nu = -nan in cell (" -- "$bin" run prl2004-hd --quiet --set hydro.nx=8 --set hydro.ny=8 --set hydro.initial.kind=thermal_noise --set 'output.snapshots=[]' --out "$tmp/f8"
+also "; the last finite state had nu in ["
+/usr/bin/python3 -c "
+import json, math
+j = json.load(open('$tmp/f8/summary.json'))
+assert j['status'].startswith('failed: non-finite state: nu = '), j['status']
+f = j['final']
+assert all(math.isfinite(f[k]) for k in ('tau', 'collisions', 'E_over_E_HCS')), f
+assert str(round(f['collisions'], 4))[:5] in j['status'], (f['collisions'], j['status'])
+" || { echo "FAIL: the failed run's summary"; fail=1; }
+# thermal_modes on a grid too coarse for its cutoff: refused, naming what would do.
+expect 2 "hydro.initial.cutoff: the thermal modes down to 25 l0 reach wave index 22 in a box of 570.3 l0, which hydro.nx = 32 does not resolve: hydro.nx > 44 is needed, or a cutoff above 35.64 l0" -- "$bin" check prl2004-hd --set hydro.nx=32
+expect 0 "prl2004-hd: ok" -- "$bin" check prl2004-hd --set hydro.nx=32 --set hydro.initial.cutoff=36.0
+# The physical clock in the elastic limit: gamma = 0 with an end in time runs to that time.
+expect 0 "" -- "$bin" run hd-quick --quiet --set collision.gamma=0.0 --set hydro.end.unit=time --set hydro.end.value=20 --set hydro.nx=8 --set hydro.ny=8 --set 'output.snapshots=[]' --out "$tmp/g0"
+/usr/bin/python3 -c "
+import json, sys
+j = json.load(open('$tmp/g0/summary.json'))
+assert j['status'] == 'completed' and j['integrator']['steps'] > 0, j['status']
+assert abs(j['final']['time'] - 20.0) < 1e-9, j['final']['time']
+" || { echo "FAIL: gamma = 0 with an end in time"; fail=1; }
 # A case too large for the machine's memory is refused at validation, with the estimate.
 expect 2 "hydro.nx: 6.71e+07 cells need about 45.1 GB" -- env VISCOGAS_MAX_MEMORY_GB=20 "$bin" check prl2004-hd --set hydro.nx=8192 --set hydro.ny=8192
 also "more than VISCOGAS_MAX_MEMORY_GB = 20 (20 GB); set VISCOGAS_MAX_MEMORY_GB to try anyway"

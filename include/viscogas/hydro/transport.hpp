@@ -75,6 +75,7 @@ class Transport {
   double cooling_coefficient(double delta_prime_local) const;
   const TransportParams& params() const { return p_; }
   double beta() const { return beta_; }
+  double packing_fraction() const { return gas_.phi; }  // phi_h, of nu = 1
 
  private:
   physics::Gas gas_;
