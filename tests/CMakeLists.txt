@@ -47,6 +47,11 @@ add_test(NAME "robustness: damaged checkpoints are refused with exit 2, naming w
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_checkpoints.sh $<TARGET_FILE:viscogas>)
 set_tests_properties("robustness: damaged checkpoints are refused with exit 2, naming what is wrong"
                      PROPERTIES LABELS robustness)
+add_test(NAME "robustness: malformed case files and bad command lines: exit 2, a message, no output"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_malformed.sh $<TARGET_FILE:viscogas>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties("robustness: malformed case files and bad command lines: exit 2, a message, no output"
+                     PROPERTIES LABELS robustness)
 add_test(NAME "cli: tools/md_transport.py's fits recover a heat mode under a sound wave and a line in ln(1/k)"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_md_transport_fit.sh)
 set_tests_properties("cli: tools/md_transport.py's fits recover a heat mode under a sound wave and a line in ln(1/k)"
