@@ -102,20 +102,6 @@ std::optional<double> as_number(const toml::node& n) {
   return std::nullopt;
 }
 
-// Nearest string within a small edit distance, or "".
-std::string nearest(const std::string& word, const std::vector<std::string>& candidates) {
-  std::string best;
-  std::size_t best_d = std::max<std::size_t>(2, word.size() / 3) + 1;
-  for (const auto& c : candidates) {
-    const auto d = edit_distance(word, c);
-    if (d < best_d) {
-      best_d = d;
-      best = c;
-    }
-  }
-  return best;
-}
-
 // A schema key with the same last component in another section ("gas.gamma" ->
 // "collision.gamma"), or "".
 std::string same_name_elsewhere(const std::string& word, const std::vector<std::string>& paths) {
@@ -434,6 +420,20 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   }
   return prev[b.size()];
 }
+
+std::string nearest(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(2, word.size() / 3) + 1;
+  for (const auto& c : candidates) {
+    const auto d = edit_distance(word, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
 
 // Where each key of the file stands ("file:line:col"), for diagnostics found after
 // validation (CaseDocument::problem). Arrays count as one key.

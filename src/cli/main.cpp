@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <viscogas/app/bench.hpp>
@@ -120,8 +121,35 @@ int main(int argc, char** argv) {
       ->excludes(out_option)
       ->excludes(force_option);
 
+  // A mistyped subcommand, or option of one, gets the nearest valid name.
+  auto suggest = [](const std::string& word, const std::vector<std::string>& names) {
+    const auto near = viscogas::cases::nearest(word, names);
+    return near.empty() ? std::string() : fmt::format(" (did you mean \"{}\"?)", near);
+  };
+  std::vector<std::string> commands;
+  for (const auto* sub : app.get_subcommands({})) commands.push_back(sub->get_name());
+  if (argc > 1 && argv[1][0] != '-' &&
+      std::find(commands.begin(), commands.end(), argv[1]) == commands.end()) {
+    fmt::print(stderr, "error: unknown subcommand \"{}\"{}; subcommands: {}\n", argv[1],
+               suggest(argv[1], commands), fmt::join(commands, ", "));
+    return 2;
+  }
   try {
     app.parse(argc, argv);
+  } catch (const CLI::ExtrasError& e) {
+    // The first unexpected argument that looks like an option, against the subcommand's.
+    for (const auto* sub : app.get_subcommands()) {
+      std::vector<std::string> options;
+      for (const auto* o : sub->get_options())
+        for (const auto& n : o->get_lnames()) options.push_back("--" + n);
+      for (const auto& extra : sub->remaining())
+        if (extra.rfind("--", 0) == 0) {
+          fmt::print(stderr, "error: {}: unknown option {}{}; `viscogas {} --help` lists them\n",
+                     sub->get_name(), extra, suggest(extra, options), sub->get_name());
+          return 2;
+        }
+    }
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;

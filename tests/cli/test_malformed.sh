@@ -34,7 +34,9 @@ bad() {
   lines=$((lines + 1))
 }
 bad "A subcommand is required"
-bad "A subcommand is required" frobnicate
+bad "error: unknown subcommand \"frobnicate\"; subcommands: list, show" frobnicate
+bad "error: unknown subcommand \"rnu\" (did you mean \"run\"?)" rnu
+bad "error: run: unknown option --forse (did you mean \"--force\"?)" run md-quick --forse
 bad "CASE is required" run
 bad "no such case file (did you mean \"md-quick\"?)" run md-quikc
 bad "no such case file" run ./nosuch.toml
@@ -46,7 +48,7 @@ bad "gas.N: expected an integer, got the float 1.5" run md-quick --set gas.N=1.5
 bad "md.end.value: expected a number > 0" run md-quick --set md.end.value=-1
 bad "set the keys of a table one by one" run md-quick --set 'gas={phi=0.3}'
 bad "one key=value per --set" run md-quick --set $'gas.phi=0.3\nmodule="md"'
-bad "The following argument was not expected: --bogus" run md-quick --bogus
+bad 'error: run: unknown option --bogus; `viscogas run --help` lists them' run md-quick --bogus
 bad "--out excludes --resume" run md-quick --out x --resume y
 bad "--force excludes --resume" run md-quick --force --resume y
 bad "is not a directory of an earlier run" run md-quick --resume "$tmp/nowhere"

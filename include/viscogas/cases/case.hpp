@@ -97,5 +97,7 @@ std::vector<std::string> differing_keys(const CaseDocument& a, const CaseDocumen
 
 // Edit distance, for "did you mean" hints.
 std::size_t edit_distance(const std::string& a, const std::string& b);
+// The candidate nearest to word within a small edit distance, or "".
+std::string nearest(const std::string& word, const std::vector<std::string>& candidates);
 
 }  // namespace viscogas::cases
