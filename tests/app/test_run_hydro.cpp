@@ -72,7 +72,9 @@ TEST_CASE("prl2004-hd with tvd_ms4: the same, with the four-step SSP multistep m
 }
 
 TEST_CASE("prl2004-hd with arkode_imex: the same, with the diffusive terms implicit", "[.][long]") {
-  check_paper_run("arkode_imex", {"hydro.rtol=1e-3", "hydro.atol=1e-5"});  // docs/hydro.md
+  // At rtol 1e-3 it fails from thermal_modes at C = 594 (ARK_UNREC_RHSFUNC_ERR: a stage with
+  // a non-positive state); at 1e-4 it completes, in 635 s (docs/hydro.md).
+  check_paper_run("arkode_imex", {"hydro.rtol=1e-4", "hydro.atol=1e-6"});
 }
 
 TEST_CASE("prl2004-hd with arkode_erk: the same, with ARKODE's adaptive explicit steps",
