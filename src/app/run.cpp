@@ -1,6 +1,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <cstring>
 #include <fstream>
@@ -230,6 +232,39 @@ std::filesystem::path run_case(const cases::CaseDocument& c, const RunOptions& o
     throw;
   }
   return out;
+}
+
+std::vector<std::string> resume_overrides(const std::filesystem::path& dir,
+                                          std::vector<std::string> overrides) {
+  toml::table stored;
+  try {
+    stored = toml::parse_file((dir / "case.toml").string());
+  } catch (const std::exception&) {
+    return overrides;  // open_checkpoint says what is wrong with the directory
+  }
+  const auto module = stored["module"].value_or(std::string());
+  const auto& keys = module == "md" ? md_extension_keys() : hydro_extension_keys();
+  for (const auto& key : keys) {
+    if (std::any_of(overrides.begin(), overrides.end(),
+                    [&](const std::string& o) { return o.rfind(key + "=", 0) == 0; }))
+      continue;
+    const auto node = toml::at_path(stored, key);
+    auto number = [](const toml::node& n) -> std::optional<std::string> {
+      if (const auto v = n.value_exact<double>()) return fmt::format("{}", *v);
+      if (const auto v = n.value_exact<std::int64_t>()) return fmt::format("{}", *v);
+      return std::nullopt;
+    };
+    if (!node) continue;
+    if (const auto* arr = node.as_array()) {
+      std::vector<std::string> items;
+      for (const auto& e : *arr)
+        if (auto v = number(e)) items.push_back(*v);
+      overrides.push_back(fmt::format("{}=[{}]", key, fmt::join(items, ", ")));
+    } else if (auto v = number(*node.node())) {
+      overrides.push_back(key + "=" + *v);
+    }
+  }
+  return overrides;
 }
 
 }  // namespace viscogas::app

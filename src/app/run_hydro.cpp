@@ -525,4 +525,8 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
   od.write_text("summary.json", j.dump(2) + "\n");
 }
 
+const std::vector<std::string>& hydro_extension_keys() {
+  return kExtensionKeys;
+}
+
 }  // namespace viscogas::app

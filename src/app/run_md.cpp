@@ -644,4 +644,8 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
   if (status != "completed") throw std::runtime_error("md run " + status + " (outputs written)");
 }
 
+const std::vector<std::string>& md_extension_keys() {
+  return kExtensionKeys;
+}
+
 }  // namespace viscogas::app

@@ -260,6 +260,8 @@ int main(int argc, char** argv) {
       }
       return bad ? 2 : 0;
     } else if (app.got_subcommand("run")) {
+      // --resume continues to DIR/case.toml's end (and schedule, snapshots) unless --set.
+      if (!resume.empty()) overrides = viscogas::app::resume_overrides(resume, overrides);
       const auto c = viscogas::cases::load_case(case_name, overrides);
       if (!quiet) print_notes(c);
       viscogas::app::install_interrupt_handlers(!quiet);

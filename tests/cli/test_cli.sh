@@ -48,6 +48,11 @@ expect 2 "2000000 bytes: too large for a case file (at most 1048576)" -- "$bin" 
 # A run refused before it starts (here its initial state) leaves no directory behind.
 expect 1 "thermal noise drew a non-positive density" -- "$bin" run prl2004-hd --set hydro.initial.kind=thermal_noise --set hydro.nx=256 --set hydro.ny=256 --out "$tmp/refused"
 [ ! -e "$tmp/refused" ] || { echo "FAIL: a refused run left $tmp/refused"; fail=1; }
+# --resume continues to DIR/case.toml's end: the named case's file (md-quick ends at 2000)
+# extends nothing unless --set says so.
+expect 0 "" -- "$bin" run md-quick --quiet --set gas.N=400 --set md.end.value=5.0 --out "$tmp/rs"
+expect 0 "this run of md-quick has completed (summary.json); nothing to resume" -- "$bin" run md-quick --resume "$tmp/rs" --set gas.N=400
+expect 0 "completed at C = 8 collisions per particle" -- "$bin" run md-quick --resume "$tmp/rs" --set gas.N=400 --set md.end.value=8.0
 # A hydro failure says what, where and when, and the outputs end with the last finite state
 # (8 x 8 cells of the paper's gas fail near C = 350).
 expect 1 "failed: non-finite state: nu = -nan in cell (" -- "$bin" run prl2004-hd --quiet --set hydro.nx=8 --set hydro.ny=8 --set hydro.initial.kind=thermal_noise --set 'output.snapshots=[]' --out "$tmp/f8"

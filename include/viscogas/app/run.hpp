@@ -72,6 +72,15 @@ std::vector<double> snapshots_not_reached(const cases::CaseDocument& c, std::siz
 // Runs the case; returns the output directory.
 std::filesystem::path run_case(const cases::CaseDocument& c, const RunOptions& opts);
 
+// --resume DIR continues the run as DIR/case.toml has it: the overrides, plus KEY=VALUE from
+// DIR/case.toml for each key a run may be extended in (md_ and hydro_extension_keys) that
+// `overrides` does not set, so that the named case's file (its md.end.value, say) changes
+// nothing unless asked with --set. Unchanged if DIR/case.toml cannot be read.
+std::vector<std::string> resume_overrides(const std::filesystem::path& dir,
+                                          std::vector<std::string> overrides);
+const std::vector<std::string>& md_extension_keys();
+const std::vector<std::string>& hydro_extension_keys();
+
 // Thrown after the outputs of an interrupted run are written (exit status 130).
 struct Interrupted : std::runtime_error {
   Interrupted() : std::runtime_error("interrupted; outputs written, marked \"interrupted\"") {}
