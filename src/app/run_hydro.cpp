@@ -171,14 +171,8 @@ void check_hydro_checkpoint(const hydro::RunCheckpoint& k, const hydro::StateLay
     refuse(fmt::format("the state (tau = {}, C = {}) lies before its last series row (tau = {}, "
                        "C = {})",
                        k.tau, clock, k.series.back().tau, k.series.back().collisions));
-  const char* names[] = {"nu", "p_x", "p_y", "Theta"};
-  for (std::size_t f = 0; f < 4; ++f)
-    for (std::size_t c = 0; c < L.n; ++c) {
-      const double v = k.y[f * L.n + c];
-      const bool positive = f == 1 || f == 2 || v > 0.0;
-      if (!std::isfinite(v) || !positive)
-        refuse(fmt::format("{} = {} in cell {} of {}", names[f], v, c, L.n));
-    }
+  if (const auto bad = hydro::first_bad_value(L, k.y.data()))
+    refuse(fmt::format("{} = {} in cell {} of {}", bad->field, bad->value, bad->cell, L.n));
 }
 }  // namespace
 

@@ -411,17 +411,13 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
     std::optional<CoarseFields> cg;
     if (gx > 0) cg = coarse_grain(e, disks, gas.mass, gx, gy);
     row.flow_energy = cg ? cg->flow_energy : NAN;
-    {  // disks per coarse-graining box
-      std::vector<double> count(static_cast<std::size_t>(boxes) * boxes, 0.0);
-      for (const auto& d : disks) {
-        const int i = std::min(boxes - 1, static_cast<int>(d.x / L * boxes));
-        const int j = std::min(boxes - 1, static_cast<int>(d.y / L * boxes));
-        count[static_cast<std::size_t>(j) * boxes + i] += 1.0;
-      }
-      const double mean = n / static_cast<double>(count.size());
+    {  // var(nu) over the coarse-graining boxes (the fields grid's, if it is the same)
+      std::optional<CoarseFields> boxed;
+      if (!(cg && gx == boxes && gy == boxes)) boxed = coarse_grain(e, disks, gas.mass, boxes, boxes);
+      const auto& nu = boxed ? boxed->nu : cg->nu;
       double var = 0.0;
-      for (double v : count) var += (v / mean - 1.0) * (v / mean - 1.0);
-      row.density_variance_cg = var / static_cast<double>(count.size());
+      for (double v : nu) var += (v - 1.0) * (v - 1.0);
+      row.density_variance_cg = var / static_cast<double>(nu.size());
     }
     const double vt = std::sqrt(2.0 * row.energy / gas.mass);  // thermal speed: reduced w = u / v_T
     for (int l : modes) {

@@ -3,12 +3,12 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
-#include <cmath>
 #include <iterator>
 #include <viscogas/cases/case.hpp>
 #include <viscogas/cases/case_physics.hpp>
 #include <viscogas/cases/schema.hpp>
 #include <viscogas/hydro/effect.hpp>
+#include <viscogas/hydro/initial.hpp>
 #include <viscogas/hydro/time_steppers.hpp>
 
 namespace viscogas::cases {
@@ -340,7 +340,10 @@ void add_hydro_schema(Schema& s) {
                                    ? gas.box_side(static_cast<double>(c.get_int("gas.N")))
                                    : c.get_float("hydro.box_side");
            const double cutoff = c.get_float("hydro.initial.cutoff");
-           const int m = static_cast<int>(std::floor(side / gas.mean_free_path() / cutoff));
+           // In l0: the reduced units' factor 2 cancels.
+           const int m = hydro::thermal_mode_range(side / gas.mean_free_path(),
+                                                   side / gas.mean_free_path(), cutoff)
+                             .mx;
            for (const char* key : {"hydro.nx", "hydro.ny"})
              if (2 * m >= c.get_int(key))
                d.push_back(c.problem(

@@ -71,6 +71,12 @@ RandomStream mode_stream(std::uint64_t seed, int field, int mx, int my) {
   return RandomStream(h);
 }
 
+// Whether mode (m_x, m_y) of an lx x ly box has |k| <= 2 pi / cutoff: |m/L|^2 <= 1/cutoff^2.
+bool within_cutoff(int mx, int my, double lx, double ly, double cutoff) {
+  const double qx = mx / lx, qy = my / ly;
+  return qx * qx + qy * qy <= 1.0 / (cutoff * cutoff);
+}
+
 struct Mode {
   int mx, my;
   std::complex<double> a;
@@ -115,11 +121,10 @@ void thermal_modes(const Grid& g, const InitialCondition& ic, std::vector<double
   // Fields: 0 density, 1 temperature, 2 w_x, 3 w_y; mean squares of their coefficients.
   const double mean_square[4] = {s2 * ic.structure_factor, s2, 0.5 * s2, 0.5 * s2};
   std::vector<Mode> modes[4];
-  const double kc2 = 1.0 / (ic.cutoff * ic.cutoff);  // |m/L|^2 <= 1/cutoff^2
   for (int my = 0; my <= range.my; ++my)
     for (int mx = -range.mx; mx <= range.mx; ++mx) {
-      const double qx = mx / g.lx, qy = my / g.ly;
-      if ((my == 0 && mx <= 0) || qx * qx + qy * qy > kc2) continue;  // one of k, -k
+      if ((my == 0 && mx <= 0) || !within_cutoff(mx, my, g.lx, g.ly, ic.cutoff))
+        continue;  // one of k, -k
       for (int field = 0; field < 4; ++field) {
         RandomStream r = mode_stream(ic.seed, field, mx, my);
         const double sd = std::sqrt(0.5 * mean_square[field]);
@@ -170,12 +175,9 @@ ModeRange thermal_mode_range(double lx, double ly, double cutoff) {
   ModeRange r;
   r.mx = static_cast<int>(std::floor(lx / cutoff));
   r.my = static_cast<int>(std::floor(ly / cutoff));
-  const double kc2 = 1.0 / (cutoff * cutoff);
   for (int my = -r.my; my <= r.my; ++my)
-    for (int mx = -r.mx; mx <= r.mx; ++mx) {
-      const double qx = mx / lx, qy = my / ly;
-      r.count += (mx != 0 || my != 0) && qx * qx + qy * qy <= kc2;
-    }
+    for (int mx = -r.mx; mx <= r.mx; ++mx)
+      r.count += (mx != 0 || my != 0) && within_cutoff(mx, my, lx, ly, cutoff);
   return r;
 }
 

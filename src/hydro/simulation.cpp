@@ -33,36 +33,38 @@ void Milestones::update(const Diagnostics& d) {
   theta_min = std::min(theta_min, d.theta_min);
 }
 
+std::optional<BadValue> first_bad_value(const StateLayout& L, const double* y) {
+  const char* names[] = {"nu", "p_x", "p_y", "Theta"};
+  for (std::size_t f = 0; f < 4; ++f)
+    for (std::size_t k = 0; k < L.n; ++k) {
+      const double v = y[f * L.n + k];
+      if (!std::isfinite(v) || ((f == 0 || f == 3) && v <= 0.0)) return BadValue{names[f], k, v};
+    }
+  return std::nullopt;
+}
+
 namespace {
 // The status of a run whose step from `last` (the diagnostics of the last finite state) to
 // tau left y non-finite or non-positive: the first offending cell, field and value, when,
 // and the last finite state's extremes.
 std::string failure_report(const RightHandSide& rhs, const std::vector<double>& y, double tau,
                            const Diagnostics& last) {
-  const auto& L = rhs.layout();
-  const auto& g = rhs.grid();
-  const char* names[] = {"nu", "p_x", "p_y", "Theta"};
-  std::string what = "failed: ";
-  for (std::size_t f = 0; f < 4; ++f)
-    for (std::size_t k = 0; k < L.n; ++k) {
-      const double v = y[f * L.n + k];
-      const bool bad = !std::isfinite(v) || ((f == 0 || f == 3) && v <= 0.0);
-      if (!bad) continue;
-      char buf[512];
-      std::snprintf(buf, sizeof buf,
-                    "%s: %s = %.6g in cell (%zu, %zu) in the step from tau = %.8g, C = %.8g to "
-                    "tau = %.8g; the last finite state had nu in [%.4g, %.4g], Theta in [%.4g, "
-                    "%.4g]%s",
-                    std::isfinite(v) ? "non-positive density or temperature" : "non-finite state",
-                    names[f], v, k % static_cast<std::size_t>(g.nx),
-                    k / static_cast<std::size_t>(g.nx), last.tau, last.collisions, tau,
-                    last.nu_min, last.nu_max, last.theta_min, last.theta_max,
-                    last.nu_max * rhs.transport().packing_fraction() > 0.9069
-                        ? " (local packing above close packing, 0.9069: outside the model's range)"
-                        : "");
-      return what + buf;
-    }
-  return what + "non-finite state (the clock)";
+  const auto bad = first_bad_value(rhs.layout(), y.data());
+  if (!bad) return "failed: non-finite state (the clock)";
+  const auto nx = static_cast<std::size_t>(rhs.grid().nx);
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "failed: %s: %s = %.6g in cell (%zu, %zu) in the step from tau = %.8g, C = %.8g "
+                "to tau = %.8g; the last finite state had nu in [%.4g, %.4g], Theta in [%.4g, "
+                "%.4g]%s",
+                std::isfinite(bad->value) ? "non-positive density or temperature"
+                                          : "non-finite state",
+                bad->field, bad->value, bad->cell % nx, bad->cell / nx, last.tau, last.collisions,
+                tau, last.nu_min, last.nu_max, last.theta_min, last.theta_max,
+                last.nu_max * rhs.transport().packing_fraction() > 0.9069
+                    ? " (local packing above close packing, 0.9069: outside the model's range)"
+                    : "");
+  return buf;
 }
 }  // namespace
 

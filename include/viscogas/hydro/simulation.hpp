@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 #include <viscogas/hydro/diagnostics.hpp>
@@ -26,6 +27,16 @@ struct RunSettings {
   double coarse_thermal_variance = NAN;
   long max_steps = 100000000;
 };
+
+// The first value of state y that a run refuses, field by field (nu, p_x, p_y, Theta) and cell
+// by cell: not finite, or nu or Theta <= 0. None for a sound state. For the run loop's
+// failure report and for checkpoints read back.
+struct BadValue {
+  const char* field;
+  std::size_t cell;
+  double value;
+};
+std::optional<BadValue> first_bad_value(const StateLayout& L, const double* y);
 
 struct Snapshot {
   double tau, collisions;
