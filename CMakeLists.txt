@@ -10,7 +10,9 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # --- dependencies (Debian packages; tools/setup.sh installs them) -----------------------------
-find_package(SUNDIALS 6 REQUIRED COMPONENTS arkode cvode nvecserial sunmatrixsparse
+# MPI before SUNDIALS: its parallel vector needs it (the hydro's domain decomposition).
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_package(SUNDIALS 6 REQUIRED COMPONENTS arkode cvode nvecserial nvecparallel sunmatrixsparse
              sunmatrixdense sunlinsolklu sunlinsoldense)
 set(HDF5_PREFER_PARALLEL OFF)
 find_package(HDF5 REQUIRED COMPONENTS C)
@@ -68,12 +70,13 @@ target_link_libraries(viscogas_linear PUBLIC viscogas_physics Eigen3::Eigen SUND
 viscogas_library(hydro src/hydro/grid.cpp src/hydro/frame.cpp src/hydro/transport.cpp src/hydro/rhs.cpp
                  src/hydro/time_steppers.cpp src/hydro/arkode_imex.cpp src/hydro/implicit_jacobian.cpp
                  src/hydro/initial.cpp src/hydro/diagnostics.cpp
-                 src/hydro/simulation.cpp src/hydro/viscous_stress.cpp
+                 src/hydro/simulation.cpp src/hydro/viscous_stress.cpp src/hydro/decomposition.cpp
                  src/hydro/effects/registry.cpp src/hydro/effects/advection.cpp src/hydro/effects/pressure.cpp
                  src/hydro/effects/viscosity.cpp src/hydro/effects/viscous_heating.cpp
                  src/hydro/effects/heat_conduction.cpp src/hydro/effects/density_heat_flux.cpp
                  src/hydro/effects/cooling.cpp)
 target_link_libraries(viscogas_hydro PUBLIC viscogas_physics SUNDIALS::arkode SUNDIALS::nvecserial
+                      SUNDIALS::nvecparallel MPI::MPI_CXX fmt::fmt
                       SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu ${CHOLMOD_LIBRARY})
 target_include_directories(viscogas_hydro SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 
@@ -89,7 +92,7 @@ viscogas_library(cases src/cases/case.cpp src/cases/schema.cpp src/cases/schema_
 target_link_libraries(viscogas_cases PUBLIC viscogas_physics viscogas_hydro viscogas_md tomlplusplus::tomlplusplus fmt::fmt)
 target_compile_definitions(viscogas_cases PRIVATE VISCOGAS_SOURCE_CASES_DIR="${CMAKE_SOURCE_DIR}/cases")
 
-viscogas_library(app src/app/run.cpp src/app/run_linear.cpp src/app/run_hydro.cpp src/app/run_md.cpp src/app/interrupt.cpp src/app/progress.cpp
+viscogas_library(app src/app/run.cpp src/app/mpi_session.cpp src/app/run_linear.cpp src/app/run_hydro.cpp src/app/run_md.cpp src/app/interrupt.cpp src/app/progress.cpp
                  src/app/bench_hydro.cpp src/app/bench_work_precision.cpp src/app/bench_md.cpp)
 target_link_libraries(viscogas_app PUBLIC viscogas_cases viscogas_linear viscogas_hydro viscogas_md viscogas_io
                       nlohmann_json::nlohmann_json fmt::fmt)

@@ -65,6 +65,13 @@ add_test(NAME "cli: tools/sonine_disks.py gives eta0 and kappa0 at order 1 and r
 set_tests_properties("cli: tools/sonine_disks.py gives eta0 and kappa0 at order 1 and rises with the order"
                      PROPERTIES LABELS cli)
 
+# The hydro on many ranks (mpirun, oversubscribed: CI has 2 cores).
+find_program(VISCOGAS_MPIEXEC NAMES mpiexec mpirun REQUIRED)
+add_test(NAME "mpi: every explicit stepper on 1-4 ranks gives the serial run, checkpoints move between rank counts"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_mpi.sh $<TARGET_FILE:viscogas> ${VISCOGAS_MPIEXEC})
+set_tests_properties("mpi: every explicit stepper on 1-4 ranks gives the serial run, checkpoints move between rank counts"
+                     PROPERTIES LABELS mpi COST 500 PROCESSORS 2)
+
 # Every case, cut short, under valgrind's memcheck (uninitialised reads and file bytes).
 add_test(NAME "memcheck: every case in cases/, cut short, and checkpoint resumptions under valgrind"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_memcheck.sh $<TARGET_FILE:viscogas>)

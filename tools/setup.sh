@@ -8,7 +8,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$root/build}"
 
-packages=(g++ cmake make pkg-config valgrind
+packages=(g++ cmake make pkg-config valgrind openmpi-bin libopenmpi-dev
   libsundials-dev libsuitesparse-dev libeigen3-dev libhdf5-dev
   catch2 libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   python3-matplotlib python3-h5py python3-numpy python3-scipy)

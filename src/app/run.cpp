@@ -9,6 +9,7 @@
 #include <iterator>
 #include <optional>
 #include <sstream>
+#include <viscogas/app/mpi_session.hpp>
 #include <viscogas/app/run.hpp>
 #include <viscogas/io/binary.hpp>
 #include <viscogas/io/output_dir.hpp>
@@ -186,6 +187,12 @@ bool run_completed(const std::filesystem::path& dir, const cases::CaseDocument& 
 
 std::filesystem::path run_case(const cases::CaseDocument& c, const RunOptions& opts) {
   const auto module = c.get_string("module");
+  if (MpiSession::size() > 1 && module != "hydro")
+    throw cases::CaseError(
+        {{c.source().string(), "module",
+          fmt::format("the {} module runs on one rank, and this is a run on {} (mpirun -np {}): "
+                      "run it without mpirun; only hydro runs are split over ranks",
+                      module, MpiSession::size(), MpiSession::size())}});
   if (!opts.resume_dir.empty() && module == "linear")
     throw cases::CaseError({{c.source().string(), "module",
                              "--resume is for md and hydro runs (a linear run takes seconds: run "
@@ -212,9 +219,17 @@ std::filesystem::path run_case(const cases::CaseDocument& c, const RunOptions& o
         "or extend it, --force to replace it, or --out to choose another",
         out.string(), status, out.string()));
   }
-  const io::OutputDir dir =
-      opts.resume_dir.empty() ? io::OutputDir(out, opts.force) : io::OutputDir::existing(out);
-  if (opts.resume_dir.empty()) dir.write_text("case.toml", c.to_toml());
+  // Under mpirun rank 0 makes the directory and writes every file; the others read it only
+  // (the checkpoint they resume), once it exists.
+  const bool fresh = opts.resume_dir.empty() && MpiSession::root();
+  std::optional<io::OutputDir> made;
+  if (fresh) {
+    made.emplace(out, opts.force);
+    made->write_text("case.toml", c.to_toml());
+  }
+  MpiSession::barrier();
+  const io::OutputDir dir = fresh ? *made : io::OutputDir::existing(out);
+  MpiSession::barrier();  // before rank 0 may remove the directory of a run refused below
   try {
     if (module == "linear") run_linear(c, opts, dir);
     if (module == "hydro") run_hydro(c, opts, dir);
@@ -223,7 +238,7 @@ std::filesystem::path run_case(const cases::CaseDocument& c, const RunOptions& o
     // A new run refused before it wrote anything (its initial state, say) leaves nothing:
     // the directory it made holds only case.toml then.
     std::error_code ec;
-    if (opts.resume_dir.empty()) {
+    if (fresh) {
       bool only_case = true;
       for (const auto& e : std::filesystem::directory_iterator(out, ec))
         only_case = only_case && e.path().filename() == "case.toml";

@@ -13,6 +13,8 @@
 #include <viscogas/app/progress.hpp>
 #include <viscogas/app/run.hpp>
 #include <viscogas/cases/case_physics.hpp>
+#include <viscogas/app/mpi_session.hpp>
+#include <viscogas/hydro/decomposition.hpp>
 #include <viscogas/hydro/initial.hpp>
 #include <viscogas/hydro/simulation.hpp>
 #include <viscogas/io/binary.hpp>
@@ -176,7 +178,9 @@ void check_hydro_checkpoint(const hydro::RunCheckpoint& k, const hydro::StateLay
 }
 }  // namespace
 
-HydroProblem::HydroProblem(const cases::CaseDocument& c) {
+HydroProblem::~HydroProblem() = default;
+
+HydroProblem::HydroProblem(const cases::CaseDocument& c, ProcessGrid ranks) {
   gas = cases::make_gas(c);
   model = cases::make_collision_model(c);
   hydro::TransportParams tp;
@@ -206,9 +210,32 @@ HydroProblem::HydroProblem(const cases::CaseDocument& c) {
             ny = static_cast<int>(c.get_int("hydro.ny"));
   std::vector<std::unique_ptr<hydro::Effect>> list;
   for (const auto& e : effects) list.push_back(hydro::make_effect(e));
-  rhs = std::make_unique<hydro::RightHandSide>(
-      hydro::Grid(nx, ny, box_side / unit, box_side / unit), *transport, *frame,
-      limiter_of(c.get_string("hydro.limiter")), std::move(list));
+  const hydro::Grid grid(nx, ny, box_side / unit, box_side / unit);
+  if (MpiSession::size() > 1) {
+    if (c.get_string("hydro.integrator") == "arkode_imex")
+      throw cases::CaseError(
+          {{c.source().string(), "hydro.integrator",
+            fmt::format("arkode_imex solves its implicit part with KLU, a serial direct "
+                        "solver, and this is a run on {} ranks: run it on one rank, or choose an "
+                        "explicit integrator (ssp_rk3, ssp_rk54, tvd_ms4, arkode_erk); a parallel "
+                        "implicit solver (Krylov, preconditioned by hypre multigrid) does not "
+                        "exist yet",
+                        MpiSession::size())}});
+    try {
+      decomposition = std::make_unique<hydro::Decomposition>(MPI_COMM_WORLD, grid, ranks.px,
+                                                             ranks.py, hydro::kHaloCells);
+    } catch (const std::invalid_argument& e) {
+      throw cases::CaseError({{c.source().string(), "hydro.nx", e.what()}});
+    }
+  } else if (ranks.px * ranks.py > 1) {
+    throw cases::CaseError({{"--process-grid", "",
+                             fmt::format("{} x {} ranks asked, and this run has one (start it "
+                                         "with mpirun -np {})",
+                                         ranks.px, ranks.py, ranks.px * ranks.py)}});
+  }
+  rhs = std::make_unique<hydro::RightHandSide>(grid, *transport, *frame,
+                                               limiter_of(c.get_string("hydro.limiter")),
+                                               std::move(list), decomposition.get());
   initial.kind = c.get_string("hydro.initial.kind");
   initial.theta0 = c.get_float("hydro.initial.theta");
   if (c.has("hydro.initial.amplitude")) {
@@ -249,23 +276,25 @@ HydroProblem::HydroProblem(const cases::CaseDocument& c) {
 }
 
 void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::OutputDir& od) {
-  HydroProblem p(c);
+  HydroProblem p(c, opts.ranks);
+  const bool root = MpiSession::root();  // under mpirun rank 0 alone writes
   const std::string case_text = c.to_toml();
   std::optional<hydro::RunCheckpoint> from;
   std::optional<cases::CaseDocument> extends;  // the checkpoint's case, if the run extends it
   if (!opts.resume_dir.empty()) from = read_hydro_checkpoint(od.path(), c, &extends);
-  const std::size_t size = p.rhs->layout().size();
+  const std::size_t size = hydro::StateLayout(p.rhs->grid()).size();  // the whole grid's
   if (from && from->y.size() != size)
     throw cases::CaseError({{od.final_path("checkpoint.bin").string(), "",
                              "the checkpoint's state does not fit the case's grid"}});
   if (from)
-    check_hydro_checkpoint(*from, p.rhs->layout(), od.final_path("checkpoint.bin").string());
+    check_hydro_checkpoint(*from, hydro::StateLayout(p.rhs->grid()),
+                           od.final_path("checkpoint.bin").string());
   // A checkpoint of a case that differs in kExtensionKeys: the run is extended.
   Extension ext;
   std::string change;  // what the extension changes, for the report on stderr
   if (extends) {
     const auto unit = c.get_string("hydro.end.unit");
-    const double at_collisions = from->y[p.rhs->layout().clock()];
+    const double at_collisions = from->y.back();  // the clock
     const double done = unit == "collisions" ? at_collisions
                         : unit == "tau"      ? from->tau
                                              : p.rhs->frame().time(from->tau);
@@ -280,7 +309,7 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
   }
   std::vector<double> y;  // the initial state, unless the run continues a checkpoint
   if (!from) hydro::set_initial_state(p.rhs->grid(), p.initial, y);
-  auto stepper = hydro::make_time_stepper(p.stepper, size);
+  auto stepper = hydro::make_time_stepper(p.stepper, p.rhs->layout().size());
   hydro::RunHooks hooks;
   hooks.should_stop = stop_requested;
   // Checkpoints every hydro.checkpoint_minutes of wall time and when interrupted. Any step
@@ -319,7 +348,7 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
   const bool exact = stepper->resumes_exactly() && !ext.cut_short;
   if (from && !opts.quiet)
     fmt::print(stderr, "hydro {}: resuming at C = {:.6g}, tau = {:.6g} after {} steps{}{}\n",
-               c.name(), from->y[p.rhs->layout().clock()], from->tau, from->step, change,
+               c.name(), from->y.back(), from->tau, from->step, change,
                !stepper->resumes_exactly()
                    ? " (the ARKODE integrator starts afresh: from here the run differs from an "
                      "uninterrupted one by about the integration error, amplified by the flow)"
@@ -329,7 +358,7 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
   const hydro::RunResult r =
       hydro::run(*p.rhs, *stepper, y, p.settings, hooks, from ? &*from : nullptr);
   progress.finish();
-  write_hydro_outputs(c, opts, od, p, r, from ? &*from : nullptr, exact, ext.from_end);
+  if (root) write_hydro_outputs(c, opts, od, p, r, from ? &*from : nullptr, exact, ext.from_end);
   if (!opts.quiet) {
     const auto& f = r.series.back();
     fmt::print(
@@ -341,7 +370,7 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
   }
   if (r.status == "interrupted") throw Interrupted();
   if (r.status != "completed")
-    throw std::runtime_error("hydro run " + r.status + " (outputs written)");
+    throw RunFailed("hydro run " + r.status + " (outputs written)");
 }
 
 void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
@@ -381,6 +410,13 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
                      {"error_test_failures", r.failed_steps}};
   for (const auto& [name, value] : r.stepper_counters) j["integrator"][name] = value;
   j["wall_time_s"] = r.wall_seconds;  // all parts of a resumed run
+  if (const auto* dec = p.decomposition.get())  // rank 0's communication time
+    j["parallel"] = {{"ranks", dec->size()},
+                     {"process_grid", {dec->px(), dec->py()}},
+                     {"halo_cells", dec->halo()},
+                     {"communication_s", dec->communication_seconds()}};
+  else
+    j["parallel"] = {{"ranks", 1}};
   if (resumed_from) {
     j["resumed"] = {
         {"at_tau", resumed_from->tau}, {"at_step", resumed_from->step}, {"exact", resumed_exactly}};

@@ -5,10 +5,12 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <viscogas/app/bench.hpp>
 #include <viscogas/app/interrupt.hpp>
+#include <viscogas/app/mpi_session.hpp>
 #include <viscogas/app/run.hpp>
 #include <viscogas/cases/case.hpp>
 #include <viscogas/cases/schema.hpp>
@@ -32,6 +34,12 @@ void print_notes(const viscogas::cases::CaseDocument& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Under mpirun (hydro runs on many ranks): rank 0 alone prints (mpi_session.hpp).
+  viscogas::app::MpiSession mpi(argc, argv);
+  if (!viscogas::app::MpiSession::root()) {
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+  }
   CLI::App app{"viscogas: granular gases of viscoelastic particles (hydro, linear, md)"};
   app.require_subcommand(1);
   std::string case_name;
@@ -113,6 +121,10 @@ int main(int argc, char** argv) {
   auto* out_option = run->add_option("--out", out_dir, "output directory (default out/<case>)");
   auto* force_option = run->add_flag("--force", force, "replace an existing output directory");
   run->add_flag("--quiet", quiet, "no progress, notes or report on stderr");
+  std::string process_grid;
+  run->add_option("--process-grid", process_grid,
+                  "hydro under mpirun: split the grid into PXxPY blocks, one per rank (default: "
+                  "the split with the fewest halo cells)");
   std::string resume;
   // (A resumed run writes into DIR, its own directory: --out and --force would be ignored.)
   run->add_option("--resume", resume,
@@ -263,9 +275,21 @@ int main(int argc, char** argv) {
       // --resume continues to DIR/case.toml's end (and schedule, snapshots) unless --set.
       if (!resume.empty()) overrides = viscogas::app::resume_overrides(resume, overrides);
       const auto c = viscogas::cases::load_case(case_name, overrides);
+      quiet = quiet || !viscogas::app::MpiSession::root();
       if (!quiet) print_notes(c);
       viscogas::app::install_interrupt_handlers(!quiet);
       viscogas::app::RunOptions opts{out_dir, force, quiet, command_line, resume};
+      if (!process_grid.empty()) {
+        int px = 0, py = 0;
+        char x = 0, rest = 0;
+        if (std::sscanf(process_grid.c_str(), "%d%c%d%c", &px, &x, &py, &rest) != 3 ||
+            x != 'x' || px < 1 || py < 1) {
+          fmt::print(stderr, "error: --process-grid {}: expected PXxPY, e.g. 2x1\n",
+                     process_grid);
+          return 2;
+        }
+        opts.ranks = {px, py};
+      }
       const auto out = viscogas::app::run_case(c, opts);
       if (!quiet) {  // the files the run left there, in a fixed order
         std::vector<std::string> files;
@@ -276,15 +300,20 @@ int main(int argc, char** argv) {
       }
     }
   } catch (const CaseError& e) {
-    return report(e);
+    return report(e);  // every rank validates the same case: all stop here
   } catch (const viscogas::app::Interrupted& e) {
     fmt::print(stderr, "{}\n", e.what());
-    return 130;
+    return 130;  // the hydro run loop stops every rank at the same step
+  } catch (const viscogas::app::RunFailed& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 1;  // decided collectively too
   } catch (const viscogas::io::OutputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
+    viscogas::app::MpiSession::abort(2);  // rank 0's files: the others must not wait
     return 2;
   } catch (const std::exception& e) {
     fmt::print(stderr, "error: {}\n", e.what());
+    viscogas::app::MpiSession::abort(1);
     return 1;
   }
   return 0;

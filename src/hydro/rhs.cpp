@@ -1,46 +1,79 @@
 #include <algorithm>
 #include <cmath>
+#include <viscogas/hydro/decomposition.hpp>
 #include <viscogas/hydro/rhs.hpp>
 #include <viscogas/hydro/viscous_stress.hpp>
 
 namespace viscogas::hydro {
 
 RightHandSide::RightHandSide(Grid grid, const Transport& transport, const ReferenceFrame& frame,
-                             Limiter limiter, std::vector<std::unique_ptr<Effect>> effects)
+                             Limiter limiter, std::vector<std::unique_ptr<Effect>> effects,
+                             const Decomposition* decomposition)
     : grid_(grid),
-      nb_(grid_),
-      layout_(grid_),
+      dec_(decomposition),
+      block_(dec_ ? dec_->block() : grid_),
+      nb_(block_),
+      owned_(dec_ ? dec_->owned() : OwnedCells{0, grid_.nx, 0, grid_.ny}),
+      layout_(owned_.count()),
       transport_(transport),
       frame_(frame),
       limiter_(limiter),
       effects_(std::move(effects)) {
   for (const auto& e : effects_) needs_all_ |= e->needs();
+  if (dec_) {
+    padded_.resize(4 * block_.cells());
+    padded_dy_.resize(4 * block_.cells());
+  }
+}
+
+OwnedCells RightHandSide::owned_global() const {
+  if (!dec_) return owned_;
+  return {dec_->i0(), dec_->i0() + dec_->ni(), dec_->j0(), dec_->j0() + dec_->nj()};
 }
 
 Context RightHandSide::context(double tau) const {
-  Context c{grid_, nb_, transport_, limiter_};
+  Context c{block_, nb_, owned_, transport_, limiter_};
   c.tau = tau;
   c.t_h = frame_.temperature(tau);
   c.delta_prime_h = frame_.delta_prime(tau);
   return c;
 }
 
-void RightHandSide::face_velocities(const double* y, std::vector<double>& wx,
+Fields RightHandSide::block_fields(const double* y, std::vector<double>& scratch) const {
+  const auto n = layout_.n;
+  if (!dec_) return {y + layout_.nu(), y + layout_.px(), y + layout_.py(), y + layout_.theta()};
+  const auto nb = block_.cells();
+  scratch.resize(4 * nb);
+  double* f[4] = {scratch.data(), scratch.data() + nb, scratch.data() + 2 * nb,
+                  scratch.data() + 3 * nb};
+  for (std::size_t q = 0; q < 4; ++q) dec_->to_block(y + q * n, f[q]);
+  dec_->exchange(f);
+  return {f[0], f[1], f[2], f[3]};
+}
+
+void RightHandSide::face_velocities(const Fields& f, std::vector<double>& wx,
                                     std::vector<double>& wy) const {
-  const auto n = grid_.cells();
-  const double* nu = y + layout_.nu();
-  const double* px = y + layout_.px();
-  const double* py = y + layout_.py();
+  const auto n = block_.cells();
   wx.resize(n);
   wy.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    wx[k] = px[k] / (0.5 * (nu[k] + nu[nb_.w[k]]));
-    wy[k] = py[k] / (0.5 * (nu[k] + nu[nb_.s[k]]));
+    wx[k] = f.px[k] / (0.5 * (f.nu[k] + f.nu[nb_.w[k]]));
+    wy[k] = f.py[k] / (0.5 * (f.nu[k] + f.nu[nb_.s[k]]));
   }
 }
 
+void RightHandSide::sum(std::span<double> v) const {
+  if (dec_) dec_->sum(v);
+}
+void RightHandSide::max(std::span<double> v) const {
+  if (dec_) dec_->max(v);
+}
+void RightHandSide::min(std::span<double> v) const {
+  if (dec_) dec_->min(v);
+}
+
 void RightHandSide::derive(const Context& c, const Fields& f, unsigned needs) {
-  const auto n = grid_.cells();
+  const auto n = block_.cells();
   if (needs & kViscousStress) needs |= kFaceVelocity | kTransport;
   derived_.g_hat.resize(n);
   for (std::size_t k = 0; k < n; ++k) derived_.g_hat[k] = transport_.g_hat(f.nu[k]);
@@ -54,7 +87,7 @@ void RightHandSide::derive(const Context& c, const Fields& f, unsigned needs) {
       d.wy[k] = f.py[k] / (0.5 * (f.nu[k] + f.nu[nb_.s[k]]));
     }
     for (std::size_t k = 0; k < n; ++k)
-      d.divw[k] = (d.wx[nb_.e[k]] - d.wx[k]) / grid_.hx + (d.wy[nb_.n[k]] - d.wy[k]) / grid_.hy;
+      d.divw[k] = (d.wx[nb_.e[k]] - d.wx[k]) / block_.hx + (d.wy[nb_.n[k]] - d.wy[k]) / block_.hy;
   }
   if (needs & (kTemperature | kEos)) {
     derived_.temperature.resize(n);
@@ -106,11 +139,15 @@ void RightHandSide::derive(const Context& c, const Fields& f, unsigned needs) {
 
 void RightHandSide::evaluate(double tau, const double* y, double* dy, Which which, double* dt_fe) {
   ++evaluations_;
-  const auto n = grid_.cells();
-  std::fill(dy, dy + layout_.size(), 0.0);
+  const auto n = layout_.n;
   const Context c = context(tau);
-  const Fields f{y + layout_.nu(), y + layout_.px(), y + layout_.py(), y + layout_.theta()};
-  Tendency out{dy + layout_.nu(), dy + layout_.px(), dy + layout_.py(), dy + layout_.theta()};
+  const Fields f = block_fields(y, padded_);
+  // The tendencies on the block: dy itself when serial; else on the padded block, whose
+  // owned cells go to dy at the end.
+  double* t = dec_ ? padded_dy_.data() : dy;
+  const auto nb = block_.cells();
+  std::fill(t, t + 4 * nb, 0.0);
+  Tendency out{t, t + nb, t + 2 * nb, t + 3 * nb};
 
   unsigned needs = dt_fe ? stability_needs() : 0u;
   for (const auto& e : effects_) {
@@ -129,19 +166,46 @@ void RightHandSide::evaluate(double tau, const double* y, double* dy, Which whic
     // Frame terms: -(lambda/2) p and -lambda Theta (zero if the frame does not cool).
     const double lambda = frame_.lambda(tau);
     if (lambda != 0.0) {
-      for (std::size_t k = 0; k < n; ++k) {
+      for (std::size_t k = 0; k < nb; ++k) {
         out.px[k] -= 0.5 * lambda * f.px[k];
         out.py[k] -= 0.5 * lambda * f.py[k];
         out.theta[k] -= lambda * f.theta[k];
       }
     }
-    // Collision clock.
-    double mass = 0.0, heat = 0.0;
-    for (std::size_t k = 0; k < n; ++k) {
-      mass += f.nu[k];
-      heat += f.nu[k] * f.theta[k];
+  }
+  if (dec_)
+    for (std::size_t q = 0; q < 4; ++q) dec_->from_block(t + q * nb, dy + q * n);
+  dy[layout_.clock()] = 0.0;
+  if (which != Which::kImplicit) {
+    // Collision clock, from the owned cells of every rank: mass and heat summed in fixed
+    // point (decomposition.hpp), the same bits whatever the number of ranks.
+    double top[3] = {0.0, 0.0, 0.0};  // max nu, max nu Theta, 1 if one is not finite
+    for_owned(c, [&](std::size_t k) {
+      const double heat = f.nu[k] * f.theta[k];
+      if (!std::isfinite(heat) || f.nu[k] < 0.0 || heat < 0.0) top[2] = 1.0;
+      top[0] = std::max(top[0], f.nu[k]);
+      top[1] = std::max(top[1], heat);
+    });
+    max(top);
+    double rate;
+    if (top[2] == 0.0 && top[0] > 0.0 && top[1] > 0.0) {
+      unsigned __int128 sums[2] = {0, 0};
+      for_owned(c, [&](std::size_t k) {
+        sums[0] += to_fixed_point(f.nu[k] / top[0]);
+        sums[1] += to_fixed_point(f.nu[k] * f.theta[k] / top[1]);
+      });
+      sum_fixed_point(sums, dec_ ? dec_->comm() : MPI_COMM_NULL);
+      rate = 0.5 * std::sqrt(from_fixed_point(sums[1], top[1]) / from_fixed_point(sums[0], top[0]));
+    } else {  // a state that a step will refuse (a negative or non-finite value): plain sums
+      double sums[2] = {0.0, 0.0};
+      for_owned(c, [&](std::size_t k) {
+        sums[0] += f.nu[k];
+        sums[1] += f.nu[k] * f.theta[k];
+      });
+      sum(sums);
+      rate = 0.5 * std::sqrt(std::max(sums[1] / sums[0], 0.0));
     }
-    dy[layout_.clock()] = 0.5 * std::sqrt(std::max(heat / mass, 0.0));
+    dy[layout_.clock()] = rate;
   }
 }
 
@@ -153,6 +217,9 @@ double RightHandSide::stable_step(const Context& c, const Fields& f) const {
   const double tau = c.tau;
   StabilityRates r;
   for (const auto& e : effects_) e->stability(c, f, derived_, r);
+  double rates[3] = {r.advective, r.sound, r.diffusivity};
+  max(rates);
+  r = {rates[0], rates[1], rates[2]};
   const double rate =
       r.advective + r.sound * (1.0 / grid_.hx + 1.0 / grid_.hy) +
       2.0 * r.diffusivity * (1.0 / (grid_.hx * grid_.hx) + 1.0 / (grid_.hy * grid_.hy));

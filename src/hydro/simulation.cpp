@@ -2,6 +2,8 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <functional>
+#include <viscogas/hydro/decomposition.hpp>
 #include <viscogas/hydro/simulation.hpp>
 
 namespace viscogas::hydro {
@@ -44,12 +46,38 @@ std::optional<BadValue> first_bad_value(const StateLayout& L, const double* y) {
 }
 
 namespace {
+// first_bad_value over every rank's cells, cell numbers global (j nx + i): the one the serial
+// run finds, the same on every rank (a collective call with a decomposition).
+std::optional<BadValue> global_bad_value(const RightHandSide& rhs, const std::vector<double>& y) {
+  const auto local = first_bad_value(rhs.layout(), y.data());
+  if (!rhs.decomposition()) return local;
+  const OwnedCells o = rhs.owned_global();
+  const auto ni = static_cast<std::size_t>(o.i1 - o.i0);
+  const double total = static_cast<double>(rhs.grid().cells());
+  double key = INFINITY, field = 0;
+  if (local) {
+    field = local->field[0] == 'n' ? 0 : local->field[2] == 'x' ? 1 : local->field[2] == 'y' ? 2 : 3;
+    const auto cell = rhs.grid().index(o.i0 + static_cast<int>(local->cell % ni),
+                                       o.j0 + static_cast<int>(local->cell / ni));
+    key = field * total + static_cast<double>(cell);
+  }
+  double first = key;
+  rhs.min({&first, 1});
+  if (std::isinf(first)) return std::nullopt;
+  double value = first == key ? local->value : 0.0;  // the owner's value, 0 from the others
+  rhs.sum({&value, 1});
+  const char* names[] = {"nu", "p_x", "p_y", "Theta"};
+  const auto f = static_cast<std::size_t>(first / total);
+  return BadValue{names[f], static_cast<std::size_t>(first - static_cast<double>(f) * total),
+                  value};
+}
+
 // The status of a run whose step from `last` (the diagnostics of the last finite state) to
 // tau left y non-finite or non-positive: the first offending cell, field and value, when,
 // and the last finite state's extremes.
 std::string failure_report(const RightHandSide& rhs, const std::vector<double>& y, double tau,
                            const Diagnostics& last) {
-  const auto bad = first_bad_value(rhs.layout(), y.data());
+  const auto bad = global_bad_value(rhs, y);
   if (!bad) return "failed: non-finite state (the clock)";
   const auto nx = static_cast<std::size_t>(rhs.grid().nx);
   char buf[512];
@@ -66,6 +94,21 @@ std::string failure_report(const RightHandSide& rhs, const std::vector<double>& 
                     : "");
   return buf;
 }
+
+// A stepper's history (time_steppers.hpp: two numbers, then whole states) between a rank's
+// compact states and global ones.
+std::vector<double> map_history(const std::vector<double>& h, std::size_t from_size,
+                                const std::function<std::vector<double>(const std::vector<double>&)>& map) {
+  if (h.size() < 2) return h;
+  std::vector<double> out(h.begin(), h.begin() + 2);
+  for (std::size_t at = 2; at + from_size <= h.size(); at += from_size) {
+    const auto mapped =
+        map(std::vector<double>(h.begin() + static_cast<std::ptrdiff_t>(at),
+                                h.begin() + static_cast<std::ptrdiff_t>(at + from_size)));
+    out.insert(out.end(), mapped.begin(), mapped.end());
+  }
+  return out;
+}
 }  // namespace
 
 RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, const RunSettings& s,
@@ -78,6 +121,11 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
   long step = 0;
   long evaluations_before = 0;  // of the run's part before the checkpoint resumed from
   double wall_before = 0.0;
+  // With a decomposition, y, the checkpoints, snapshots and final state are global (whole
+  // grid) at the boundary of run() and on rank 0, and compact local inside it.
+  const Decomposition* dec = rhs.decomposition();
+  const bool root = !dec || dec->rank() == 0;
+  const std::size_t global_size = StateLayout(rhs.grid()).size();
   if (from) {
     tau = from->tau;
     step = from->step;
@@ -85,16 +133,27 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
     r.series = from->series;
     r.snapshots = from->snapshots;
     r.milestones = from->milestones;
-    stepper.resume(from->stepper);
+    StepperCheckpoint sc = from->stepper;
+    if (dec)
+      sc.history = map_history(sc.history, global_size,
+                               [&](const std::vector<double>& v) { return dec->extract_state(v); });
+    stepper.resume(sc);
     evaluations_before = from->rhs_evaluations;
     wall_before = from->wall_seconds;
   }
+  if (dec) y = dec->extract_state(y);
   auto wall = [&] {
     return wall_before + std::chrono::duration<double>(clock::now() - start).count();
   };
-  auto checkpoint = [&] {
-    hooks.checkpoint({tau, step, y, r.series, r.snapshots, r.milestones, stepper.checkpoint(),
-                      evaluations_before + rhs.evaluations(), wall()});
+  auto checkpoint = [&] {  // collective: every rank's part gathered to rank 0, which writes
+    StepperCheckpoint sc = stepper.checkpoint();
+    if (dec)
+      sc.history = map_history(sc.history, L.size(),
+                               [&](const std::vector<double>& v) { return dec->gather_state(v); });
+    const auto global = dec ? dec->gather_state(y) : y;
+    if (root)
+      hooks.checkpoint({tau, step, global, r.series, r.snapshots, r.milestones, sc,
+                        evaluations_before + rhs.evaluations(), wall()});
   };
   std::size_t next_snapshot = r.snapshots.size();  // snapshots are taken in order
   auto progress_of = [&](const Diagnostics& d) {
@@ -111,7 +170,10 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
   auto take_snapshots = [&](double collisions) {
     while (next_snapshot < s.snapshot_collisions.size() &&
            collisions >= s.snapshot_collisions[next_snapshot]) {
-      r.snapshots.push_back({tau, collisions, centred_fields(rhs, y)});
+      CentredFields c = centred_fields(rhs, y);
+      if (dec)  // rank 0 keeps the whole grid's fields, the others only the times
+        for (auto* f : {&c.nu, &c.theta, &c.wx, &c.wy}) *f = dec->gather(f->data());
+      r.snapshots.push_back({tau, collisions, std::move(c)});
       ++next_snapshot;
     }
   };
@@ -137,16 +199,20 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
     }
     tau_end = hi;
   }
-  if (hooks.progress_start) hooks.progress_start(progress_of(d));
+  if (root && hooks.progress_start) hooks.progress_start(progress_of(d));
   bool failed = false;  // by a non-finite or non-positive state: y is not the series' end
   try {
     while (progress_of(d) < 1.0 - 1e-14) {
-      if (hooks.should_stop && hooks.should_stop()) {
+      // One decision for all ranks: a stop asked of any of them, rank 0's checkpoint schedule.
+      double asked[2] = {hooks.should_stop && hooks.should_stop() ? 1.0 : 0.0,
+                         root && hooks.checkpoint_due && hooks.checkpoint_due() ? 1.0 : 0.0};
+      rhs.max(asked);
+      if (asked[0] != 0.0) {
         r.status = "interrupted";
         if (hooks.checkpoint) checkpoint();
         break;
       }
-      if (hooks.checkpoint_due && hooks.checkpoint_due()) checkpoint();
+      if (asked[1] != 0.0) checkpoint();
       if (step >= s.max_steps) {
         r.status = "failed: step limit reached";
         break;
@@ -162,6 +228,9 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
                  std::isfinite(y[L.py() + k]);
         positive = positive && nu > 0.0 && th > 0.0;
       }
+      double sound[2] = {finite ? 1.0 : 0.0, positive ? 1.0 : 0.0};
+      rhs.min(sound);
+      finite = sound[0] != 0.0, positive = sound[1] != 0.0;
       const double collisions = y[L.clock()];
       const bool record = step % s.series_every == 0;
       if (!finite || !positive) {
@@ -175,7 +244,7 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
       d = diagnose(rhs, tau, y, s.mode_indices, coarse);
       r.milestones.update(d);
       const bool done = progress_of(d) >= 1.0 - 1e-14;
-      const bool report = hooks.progress && hooks.progress_due && hooks.progress_due();
+      const bool report = root && hooks.progress && hooks.progress_due && hooks.progress_due();
       if (record || done) r.series.push_back(d);
       take_snapshots(collisions);
       if (report) hooks.progress(d, progress_of(d));
@@ -193,7 +262,7 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
   r.stepper_counters = stepper.counters();
   r.rhs_evaluations = evaluations_before + rhs.evaluations();
   r.wall_seconds = wall();
-  r.final_state = std::move(y);
+  r.final_state = dec ? dec->gather_state(y) : std::move(y);
   return r;
 }
 

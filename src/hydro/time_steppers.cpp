@@ -1,11 +1,14 @@
 #include <arkode/arkode_erkstep.h>
+#include <nvector/nvector_parallel.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <deque>
 #include <stdexcept>
+#include <viscogas/hydro/decomposition.hpp>
 #include <viscogas/hydro/time_steppers.hpp>
 
 namespace viscogas::hydro {
@@ -173,13 +176,42 @@ class TvdMs4 final : public TimeStepper {
   std::deque<std::pair<Vec, Vec>> history_;  // (u^{n-j}, L(u^{n-j})), newest first
 };
 
-// ARKODE ERKStep, adaptive, one internal step per call.
+// ARKODE's weighted RMS norm sqrt(sum (x_i w_i)^2 / N), which its step-size control reads,
+// summed in fixed point (decomposition.hpp), so that a run on P ranks takes the serial run's
+// steps bit for bit: each term (x_i w_i)^2 over the global maximum m^2 = max (x_i w_i)^2.
+sunrealtype reproducible_wrms_norm(N_Vector x, N_Vector w) {
+  const bool parallel = N_VGetVectorID(x) == SUNDIALS_NVEC_PARALLEL;
+  const sunindextype n = parallel ? N_VGetLocalLength_Parallel(x) : N_VGetLength(x);
+  const double *a = N_VGetArrayPointer(x), *b = N_VGetArrayPointer(w);
+  double top[2] = {0.0, 0.0};  // max |x_i w_i|, and 1 if one is not finite
+  for (sunindextype i = 0; i < n; ++i) {
+    const double t = std::abs(a[i] * b[i]);
+    if (std::isfinite(t))
+      top[0] = std::max(top[0], t);
+    else
+      top[1] = 1.0;
+  }
+  MPI_Comm comm = parallel ? NV_COMM_P(x) : MPI_COMM_NULL;
+  if (parallel) MPI_Allreduce(MPI_IN_PLACE, top, 2, MPI_DOUBLE, MPI_MAX, comm);
+  if (top[1] != 0.0) return NAN;
+  if (top[0] == 0.0) return 0.0;
+  unsigned __int128 sum = 0;
+  for (sunindextype i = 0; i < n; ++i) {
+    const double r = a[i] * b[i] / top[0];
+    sum += to_fixed_point(r * r);
+  }
+  sum_fixed_point({&sum, 1}, comm);
+  return top[0] * std::sqrt(from_fixed_point(sum, 1.0) / static_cast<double>(N_VGetLength(x)));
+}
+
+// ARKODE ERKStep, adaptive, one internal step per call. Serial: an NVECTOR_SERIAL over the
+// state. With a decomposition: an NVECTOR_PARALLEL over every rank's owned cells and the
+// clock on rank 0 only, so that ARKODE's error norms are those of the serial run's vector.
 class ArkodeErk final : public TimeStepper {
  public:
   ArkodeErk(const StepperOptions& o, std::size_t n) : opts_(o), n_(n) {
     if (SUNContext_Create(nullptr, &ctx_) != 0)
       throw std::runtime_error("SUNContext_Create failed");
-    y_ = N_VNew_Serial(static_cast<sunindextype>(n), ctx_);
   }
   ~ArkodeErk() override {
     if (mem_) ERKStepFree(&mem_);
@@ -191,7 +223,8 @@ class ArkodeErk final : public TimeStepper {
 
   double step(RightHandSide& rhs, double tau, Vec& y, double max_dt) override {
     rhs_ = &rhs;
-    std::copy(y.begin(), y.end(), N_VGetArrayPointer(y_));
+    if (!y_) make_vector(rhs);
+    to_vector(y.data(), N_VGetArrayPointer(y_));
     if (!mem_) {
       mem_ = ERKStepCreate(f, tau, y_, ctx_);
       if (!mem_) throw std::runtime_error("ERKStepCreate failed");
@@ -212,7 +245,12 @@ class ArkodeErk final : public TimeStepper {
         ERKStepEvolve(mem_, arkode_output_time(tau, max_dt), y_, &reached, ARK_ONE_STEP);
     if (flag < 0)
       throw std::runtime_error(std::string("ARKODE ERKStep: ") + ERKStepGetReturnFlagName(flag));
-    std::copy(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + n_, y.begin());
+    from_vector(N_VGetArrayPointer(y_), y.data());
+    if (rhs.decomposition()) {  // the clock, from rank 0 to all
+      double clock = clock_here_ ? y[n_ - 1] : -INFINITY;
+      rhs.max({&clock, 1});
+      y[n_ - 1] = clock;
+    }
     long fails = 0;
     ERKStepGetNumErrTestFails(mem_, &fails);
     failed_ = fails;
@@ -223,9 +261,38 @@ class ArkodeErk final : public TimeStepper {
   }
 
  private:
+  void make_vector(const RightHandSide& rhs) {
+    const Decomposition* dec = rhs.decomposition();
+    if (!dec) {
+      y_ = N_VNew_Serial(static_cast<sunindextype>(n_), ctx_);
+      y_->ops->nvwrmsnorm = reproducible_wrms_norm;  // the clones ARKODE makes inherit it
+      return;
+    }
+    clock_here_ = dec->rank() == 0;
+    const auto local = static_cast<sunindextype>(n_ - 1 + (clock_here_ ? 1 : 0));
+    const auto global = static_cast<sunindextype>(StateLayout(rhs.grid()).size());
+    y_ = N_VNew_Parallel(dec->comm(), local, global, ctx_);
+    y_->ops->nvwrmsnorm = reproducible_wrms_norm;
+    y_full_.resize(n_);
+    dy_full_.resize(n_);
+  }
+  // The state (n_ values: fields, clock) <-> ARKODE's vector (without the clock off rank 0).
+  void to_vector(const double* state, double* v) const {
+    std::copy(state, state + n_ - 1 + (clock_here_ ? 1 : 0), v);
+  }
+  void from_vector(const double* v, double* state) const {
+    std::copy(v, v + n_ - 1 + (clock_here_ ? 1 : 0), state);
+  }
   static int f(sunrealtype t, N_Vector y, N_Vector ydot, void* ud) {
     auto* self = static_cast<ArkodeErk*>(ud);
-    self->rhs_->evaluate(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    if (self->y_full_.empty()) {
+      self->rhs_->evaluate(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+      return 0;
+    }
+    self->y_full_.back() = 0.0;  // the clock, unread by F
+    self->from_vector(N_VGetArrayPointer(y), self->y_full_.data());
+    self->rhs_->evaluate(t, self->y_full_.data(), self->dy_full_.data());
+    self->to_vector(self->dy_full_.data(), N_VGetArrayPointer(ydot));
     return 0;
   }
   StepperOptions opts_;
@@ -235,6 +302,8 @@ class ArkodeErk final : public TimeStepper {
   void* mem_ = nullptr;
   RightHandSide* rhs_ = nullptr;
   double tau_ = 0.0;
+  bool clock_here_ = true;                // whether ARKODE's vector holds the clock here
+  std::vector<double> y_full_, dy_full_;  // with a decomposition: the state for F
 };
 
 }  // namespace

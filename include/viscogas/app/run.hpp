@@ -14,7 +14,17 @@
 #include <viscogas/io/output_dir.hpp>
 #include <viscogas/md/engine.hpp>
 
+namespace viscogas::hydro {
+class Decomposition;
+}
+
 namespace viscogas::app {
+
+// The process grid of a hydro run under mpirun (viscogas run --process-grid PXxPY);
+// 0 x 0: the one that sends the fewest halo cells (hydro::Decomposition::choose).
+struct ProcessGrid {
+  int px = 0, py = 0;
+};
 
 struct RunOptions {
   std::filesystem::path out_dir;  // empty: out/<case name>
@@ -23,6 +33,7 @@ struct RunOptions {
   std::string command_line;
   std::filesystem::path resume_dir;  // md, hydro: continue the run whose checkpoint is in this
                                      // directory
+  ProcessGrid ranks;                 // hydro under mpirun
 };
 
 // Version string of this build ("0.1.0 (git abc1234)").
@@ -97,11 +108,16 @@ md::EngineState read_md_checkpoint(const std::filesystem::path& dir, const cases
 // Everything a hydro case builds, in construction order (the right-hand side refers to
 // the transport and frame, which refer to the gas and collision model).
 struct HydroProblem {
-  explicit HydroProblem(const cases::CaseDocument& c);
+  // Under mpirun with more than one rank, rhs is this rank's part of a domain decomposition
+  // over MPI_COMM_WORLD (CaseError if the grid cannot be split so, or the integrator cannot
+  // run on it).
+  explicit HydroProblem(const cases::CaseDocument& c, ProcessGrid ranks = {});
+  ~HydroProblem();
   physics::Gas gas;
   std::unique_ptr<physics::CollisionModel> model;
   std::unique_ptr<hydro::Transport> transport;
   std::unique_ptr<hydro::ReferenceFrame> frame;
+  std::unique_ptr<hydro::Decomposition> decomposition;  // none when serial
   std::unique_ptr<hydro::RightHandSide> rhs;
   std::vector<std::string> effects;
   double box_side = 0;  // sigma

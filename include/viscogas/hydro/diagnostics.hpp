@@ -9,6 +9,8 @@
 //   density_variance_cg: var(nu) over the b x b boxes of a CoarseGrain (below), the cluster
 //   measure at a physical scale (the milestones, simulation.hpp); var(nu) over cells if none.
 
+#include <functional>
+#include <span>
 #include <vector>
 #include <viscogas/hydro/rhs.hpp>
 
@@ -29,6 +31,10 @@ class CoarseGrain {
   CoarseGrain(const Grid& g, int boxes_per_side);
   int boxes() const { return boxes_; }
   double variance(const Grid& g, const double* nu) const;
+  // The same from a block of g's cells (nu compact, j-major over the block), the boxes'
+  // partial sums completed by `sum` (in place, over the ranks).
+  double variance(const Grid& g, OwnedCells block, const double* nu,
+                  const std::function<void(std::span<double>)>& sum) const;
 
  private:
   struct Overlap {
@@ -55,7 +61,8 @@ struct Diagnostics {
 Diagnostics diagnose(const RightHandSide& rhs, double tau, const std::vector<double>& y,
                      const std::vector<int>& mode_indices, const CoarseGrain& coarse = {});
 
-// Cell-centred fields for snapshots: nu, Theta, w_x, w_y (face values averaged to centres).
+// Cell-centred fields for snapshots: nu, Theta, w_x, w_y (face values averaged to centres),
+// of the owned cells (all when serial; a collective call with a decomposition).
 struct CentredFields {
   std::vector<double> nu, theta, wx, wy;
 };

@@ -27,15 +27,28 @@ enum Needs : unsigned {
 };
 // Always derived (cheap, used by most effects): g^ at centres.
 
+// What an effect sees: its grid (the whole periodic grid when serial, a rank's block with
+// its halo under MPI: the same code either way), the neighbour tables of that grid, and
+// which of its cells are owned. add() fills every cell of the grid (those outside `owned`
+// are thrown away); a maximum or sum over cells (stability()) takes the owned ones only,
+// through for_owned().
 struct Context {
   const Grid& grid;
   const Neighbours& nb;
+  OwnedCells owned;
   const Transport& transport;
   Limiter limiter;
   double tau = 0.0;
   double t_h = 1.0;          // physical T_h(tau)
   double delta_prime_h = 0;  // delta'(T_h(tau))
 };
+
+// Calls f(k) for every owned cell k of c.grid, in index order.
+template <class F>
+void for_owned(const Context& c, F&& f) {
+  for (int j = c.owned.j0; j < c.owned.j1; ++j)
+    for (int i = c.owned.i0; i < c.owned.i1; ++i) f(c.grid.index(i, j));
+}
 
 struct Fields {  // read-only views of the state
   const double *nu, *px, *py, *theta;

@@ -18,9 +18,26 @@ struct Grid {
   Grid() = default;
   Grid(int nx_, int ny_, double lx_, double ly_)
       : nx(nx_), ny(ny_), lx(lx_), ly(ly_), hx(lx_ / nx_), hy(ly_ / ny_) {}
+  // A grid of nx x ny cells of the given sides hx, hy (a block of a larger grid: its cells
+  // exactly as wide as the larger grid's, bit for bit).
+  static Grid of_cells(int nx_, int ny_, double hx_, double hy_) {
+    Grid g;
+    g.nx = nx_, g.ny = ny_, g.hx = hx_, g.hy = hy_, g.lx = nx_ * hx_, g.ly = ny_ * hy_;
+    return g;
+  }
   std::size_t cells() const { return static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny); }
   std::size_t index(int i, int j) const { return static_cast<std::size_t>(j) * nx + i; }
   double cell_area() const { return hx * hy; }
+};
+
+// A rectangle of cells, i in [i0, i1), j in [j0, j1): the cells a right-hand side owns within
+// its grid (all of them when serial; a rank's block inside its halo under MPI,
+// decomposition.hpp).
+struct OwnedCells {
+  int i0 = 0, i1 = 0, j0 = 0, j1 = 0;
+  std::size_t count() const {
+    return static_cast<std::size_t>(i1 - i0) * static_cast<std::size_t>(j1 - j0);
+  }
 };
 
 // Periodic neighbour tables (built once): east/west/north/south of every index, and
@@ -34,6 +51,7 @@ struct Neighbours {
 struct StateLayout {
   std::size_t n;  // cells
   explicit StateLayout(const Grid& g) : n(g.cells()) {}
+  explicit StateLayout(std::size_t cells) : n(cells) {}
   std::size_t size() const { return 4 * n + 1; }
   std::size_t nu() const { return 0; }
   std::size_t px() const { return n; }

@@ -7,6 +7,7 @@
 // the frame and the clock are explicit.
 
 #include <memory>
+#include <span>
 #include <vector>
 #include <viscogas/hydro/effect.hpp>
 #include <viscogas/hydro/frame.hpp>
@@ -15,24 +16,46 @@ namespace viscogas::hydro {
 
 enum class Which { kAll, kExplicit, kImplicit };
 
+class Decomposition;
+
 class RightHandSide {
  public:
+  // Serial without `decomposition`; with one (decomposition.hpp), this rank's part of the
+  // right-hand side: y and dy are its compact local state, the effects run on its padded
+  // block, and the step bound and the clock are global (the same on every rank).
   RightHandSide(Grid grid, const Transport& transport, const ReferenceFrame& frame, Limiter limiter,
-                std::vector<std::unique_ptr<Effect>> effects);
+                std::vector<std::unique_ptr<Effect>> effects,
+                const Decomposition* decomposition = nullptr);
+  // The whole periodic grid, whatever the number of ranks.
   const Grid& grid() const { return grid_; }
+  // The grid the effects work on (the whole grid, or this rank's padded block), its
+  // neighbour tables, and where its owned cells lie in it.
+  const Grid& block() const { return block_; }
+  const Neighbours& neighbours() const { return nb_; }
+  OwnedCells owned() const { return owned_; }
+  // This rank's cells in global indices: i in [i0, i0 + ni), j in [j0, j0 + nj).
+  OwnedCells owned_global() const;
+  // The layout of y: this rank's owned cells (all cells when serial).
   const StateLayout& layout() const { return layout_; }
+  const Decomposition* decomposition() const { return dec_; }
   const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
   const ReferenceFrame& frame() const { return frame_; }
   const Transport& transport() const { return transport_; }
-  const Neighbours& neighbours() const { return nb_; }
 
   // dy = F(tau, y) (the part asked for); counts evaluations. With dt_fe, also the
   // forward-Euler stable step at (tau, y), from the same derived fields.
   void evaluate(double tau, const double* y, double* dy, Which which = Which::kAll,
                 double* dt_fe = nullptr);
   long evaluations() const { return evaluations_; }
-  // Face velocities of state y (w = p / face-mean nu), for diagnostics.
-  void face_velocities(const double* y, std::vector<double>& wx, std::vector<double>& wy) const;
+  // The fields of y on block(): y's own arrays when serial; with a decomposition, copied into
+  // `scratch` and their halos filled from the neighbouring ranks (a collective call).
+  Fields block_fields(const double* y, std::vector<double>& scratch) const;
+  // Face velocities (w = p / face-mean nu) on block(), for diagnostics.
+  void face_velocities(const Fields& f, std::vector<double>& wx, std::vector<double>& wy) const;
+  // Global sums, maxima and minima over the ranks, in place (nothing when serial).
+  void sum(std::span<double> v) const;
+  void max(std::span<double> v) const;
+  void min(std::span<double> v) const;
 
  private:
   Context context(double tau) const;
@@ -41,7 +64,10 @@ class RightHandSide {
   double stable_step(const Context& c, const Fields& f) const;
 
   Grid grid_;
+  const Decomposition* dec_;
+  Grid block_;
   Neighbours nb_;
+  OwnedCells owned_;
   StateLayout layout_;
   const Transport& transport_;
   const ReferenceFrame& frame_;
@@ -49,6 +75,7 @@ class RightHandSide {
   std::vector<std::unique_ptr<Effect>> effects_;
   unsigned needs_all_ = 0;
   Derived derived_;
+  std::vector<double> padded_, padded_dy_;  // with a decomposition: y and dy on the block
   long evaluations_ = 0;
 };
 

@@ -88,6 +88,8 @@ class TimeStepper {
  protected:
   // This stepper's own counters since it was made (counters() adds those before a resume).
   virtual std::vector<StepperCounter> own_counters() const { return {}; }
+  // Two numbers, then whole state vectors (so the run loop can gather them from the ranks
+  // of a decomposition and scatter them back on resume).
   virtual std::vector<double> history() const { return {}; }
   virtual void restore_history(const std::vector<double>& /*history*/) {}
   long steps_ = 0, restarts_ = 0, failed_ = 0;

@@ -72,8 +72,9 @@ class Advection final : public Effect {
   void stability(const Context& c, const Fields&, const Derived& d,
                  StabilityRates& r) const override {
     double m = 0.0;
-    for (std::size_t k = 0; k < c.grid.cells(); ++k)
+    for_owned(c, [&](std::size_t k) {
       m = std::max(m, std::abs(d.wx[k]) / c.grid.hx + std::abs(d.wy[k]) / c.grid.hy);
+    });
     r.advective = std::max(r.advective, m);
   }
 

@@ -38,11 +38,11 @@ class HeatConduction final : public Effect {
     const auto& kap = d.kappa;
     const double ax = 1.0 / (c.grid.hx * c.grid.hx), ay = 1.0 / (c.grid.hy * c.grid.hy);
     double m = 0.0;
-    for (std::size_t k = 0; k < c.grid.cells(); ++k) {
+    for_owned(c, [&](std::size_t k) {
       const double own = ax * (0.5 * (kap[nb.e[k]] + kap[nb.w[k]]) + kap[k]) +
                          ay * (0.5 * (kap[nb.n[k]] + kap[nb.s[k]]) + kap[k]);
       m = std::max(m, 4.0 * own / f.nu[k]);
-    }
+    });
     r.diffusivity = std::max(r.diffusivity, m / (2.0 * (ax + ay)));
   }
 };

@@ -30,10 +30,11 @@ class Pressure final : public Effect {
   void stability(const Context& c, const Fields& f, const Derived& d,
                  StabilityRates& r) const override {
     double m = 0.0;
-    for (std::size_t k = 0; k < c.grid.cells(); ++k)
+    for_owned(c, [&](std::size_t k) {
       m = std::max(m, c.transport.sound_speed2(
                           f.nu[k], f.theta[k],
                           c.transport.typical_restitution(c.delta_prime_h * d.theta01[k])));
+    });
     r.sound = std::max(r.sound, std::sqrt(m));
   }
 

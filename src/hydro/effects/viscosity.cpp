@@ -51,7 +51,7 @@ class Viscosity final : public Effect {
       return 0.25 * (eta[k] + eta[nb.w[k]] + eta[nb.s[k]] + eta[nb.s[nb.w[k]]]);
     };
     double m = 0.0;
-    for (std::size_t k = 0; k < c.grid.cells(); ++k) {
+    for_owned(c, [&](std::size_t k) {
       const double ck = corner(k);
       const double x_face =
           (ax * (eta[k] + eta[nb.w[k]] + bulk(k) + bulk(nb.w[k])) + ay * (corner(nb.n[k]) + ck)) /
@@ -60,7 +60,7 @@ class Viscosity final : public Effect {
           (ay * (eta[k] + eta[nb.s[k]] + bulk(k) + bulk(nb.s[k])) + ax * (corner(nb.e[k]) + ck)) /
           (0.5 * (f.nu[k] + f.nu[nb.s[k]]));
       m = std::max(m, std::max(x_face, y_face));
-    }
+    });
     r.diffusivity = std::max(r.diffusivity, m / (2.0 * (ax + ay)));
   }
 };
