@@ -414,7 +414,10 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
     j["parallel"] = {{"ranks", dec->size()},
                      {"process_grid", {dec->px(), dec->py()}},
                      {"halo_cells", dec->halo()},
-                     {"communication_s", dec->communication_seconds()}};
+                     {"communication_s", dec->communication_seconds()},
+                     {"halo_bytes_sent", dec->halo_bytes_sent()},
+                     {"messages_sent", dec->messages_sent()},
+                     {"collectives", dec->collectives()}};
   else
     j["parallel"] = {{"ranks", 1}};
   if (resumed_from) {

@@ -25,7 +25,7 @@ class Timed {
 
 }  // namespace
 
-void sum_fixed_point(std::span<unsigned __int128> sums, MPI_Comm comm) {
+void sum_fixed_point(std::span<FixedPointSum> sums, MPI_Comm comm) {
   if (comm == MPI_COMM_NULL) return;
   int size = 1;
   MPI_Comm_size(comm, &size);
@@ -42,7 +42,7 @@ void sum_fixed_point(std::span<unsigned __int128> sums, MPI_Comm comm) {
     sums[q] = 0;
     for (int r = 0; r < size; ++r) {
       const std::uint64_t* w = all.data() + 2 * (static_cast<std::size_t>(r) * n + q);
-      sums[q] += (static_cast<unsigned __int128>(w[0]) << 64) | w[1];
+      sums[q] += (static_cast<FixedPointSum>(w[0]) << 64) | w[1];
     }
   }
 }
@@ -153,6 +153,8 @@ void Decomposition::exchange(std::span<double* const> fields) const {
     MPI_Isend(send_.data(), n, MPI_DOUBLE, to_lo, 0, comm_, &req[2]);
     MPI_Isend(send_.data() + strip, n, MPI_DOUBLE, to_hi, 1, comm_, &req[3]);
     MPI_Waitall(4, req, MPI_STATUSES_IGNORE);
+    messages_sent_ += 2;
+    bytes_sent_ += 2.0 * sizeof(double) * static_cast<double>(strip);
     unpack(recv_.data(), ir_hi, jr_hi);          // the high side's cells: the high halo
     unpack(recv_.data() + strip, ir_lo, jr_lo);  // the low side's: the low halo
   };
@@ -167,14 +169,23 @@ void Decomposition::exchange(std::span<double* const> fields) const {
 void Decomposition::sum(std::span<double> v) const {
   Timed t(comm_seconds_);
   MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_SUM, comm_);
+  ++collectives_;
 }
 void Decomposition::max(std::span<double> v) const {
   Timed t(comm_seconds_);
   MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MAX, comm_);
+  ++collectives_;
 }
 void Decomposition::min(std::span<double> v) const {
   Timed t(comm_seconds_);
   MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MIN, comm_);
+  ++collectives_;
+}
+
+void Decomposition::sum_fixed(std::span<FixedPointSum> v) const {
+  Timed t(comm_seconds_);
+  sum_fixed_point(v, comm_);
+  ++collectives_;
 }
 
 std::vector<double> Decomposition::gather(const double* compact) const {
@@ -185,6 +196,7 @@ std::vector<double> Decomposition::gather(const double* compact) const {
     displs[r] = r ? displs[r - 1] + counts[r - 1] : 0;
   }
   std::vector<double> all(rank_ == 0 ? global_.cells() : 0), out;
+  ++collectives_;
   MPI_Gatherv(compact, static_cast<int>(owned_cells()), MPI_DOUBLE, all.data(), counts.data(),
               displs.data(), MPI_DOUBLE, 0, comm_);
   if (rank_ != 0) return out;

@@ -178,24 +178,31 @@ void RightHandSide::evaluate(double tau, const double* y, double* dy, Which whic
   dy[layout_.clock()] = 0.0;
   if (which != Which::kImplicit) {
     // Collision clock, from the owned cells of every rank: mass and heat summed in fixed
-    // point (decomposition.hpp), the same bits whatever the number of ranks.
-    double top[3] = {0.0, 0.0, 0.0};  // max nu, max nu Theta, 1 if one is not finite
+    // point (decomposition.hpp), the same bits whatever the number of ranks. First the
+    // bounds: max nu, max nu Theta, and -min of both with a sum that is not finite if a
+    // value is not (one branch-free pass).
+    double top_mass = 0.0, top_heat = 0.0, negative = -INFINITY, all = 0.0;
     for_owned(c, [&](std::size_t k) {
       const double heat = f.nu[k] * f.theta[k];
-      if (!std::isfinite(heat) || f.nu[k] < 0.0 || heat < 0.0) top[2] = 1.0;
-      top[0] = std::max(top[0], f.nu[k]);
-      top[1] = std::max(top[1], heat);
+      top_mass = std::max(top_mass, f.nu[k]);
+      top_heat = std::max(top_heat, heat);
+      negative = std::max(negative, -std::min(f.nu[k], heat));
+      all += heat;
     });
-    max(top);
+    double bound[4] = {top_mass, top_heat, negative, std::isfinite(all) ? 0.0 : 1.0};
+    max(bound);
     double rate;
-    if (top[2] == 0.0 && top[0] > 0.0 && top[1] > 0.0) {
-      unsigned __int128 sums[2] = {0, 0};
+    if (bound[3] == 0.0 && bound[2] <= 0.0 && bound[0] > 0.0 && bound[1] > 0.0) {
+      const double scale_mass = fixed_point_scale(bound[0]), scale_heat = fixed_point_scale(bound[1]);
+      FixedPointSum mass = 0, heat = 0;
       for_owned(c, [&](std::size_t k) {
-        sums[0] += to_fixed_point(f.nu[k] / top[0]);
-        sums[1] += to_fixed_point(f.nu[k] * f.theta[k] / top[1]);
+        mass += to_fixed_point(f.nu[k] * scale_mass);
+        heat += to_fixed_point(f.nu[k] * f.theta[k] * scale_heat);
       });
-      sum_fixed_point(sums, dec_ ? dec_->comm() : MPI_COMM_NULL);
-      rate = 0.5 * std::sqrt(from_fixed_point(sums[1], top[1]) / from_fixed_point(sums[0], top[0]));
+      FixedPointSum sums[2] = {mass, heat};
+      if (dec_) dec_->sum_fixed(sums);
+      rate = 0.5 * std::sqrt(from_fixed_point(sums[1], scale_heat) /
+                             from_fixed_point(sums[0], scale_mass));
     } else {  // a state that a step will refuse (a negative or non-finite value): plain sums
       double sums[2] = {0.0, 0.0};
       for_owned(c, [&](std::size_t k) {

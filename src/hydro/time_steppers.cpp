@@ -195,13 +195,16 @@ sunrealtype reproducible_wrms_norm(N_Vector x, N_Vector w) {
   if (parallel) MPI_Allreduce(MPI_IN_PLACE, top, 2, MPI_DOUBLE, MPI_MAX, comm);
   if (top[1] != 0.0) return NAN;
   if (top[0] == 0.0) return 0.0;
-  unsigned __int128 sum = 0;
+  // The terms (x_i w_i)^2 against the bound top^2, as (x_i w_i / top)^2 in [0, 1].
+  const double inv = 1.0 / top[0];
+  FixedPointSum sum = 0;
   for (sunindextype i = 0; i < n; ++i) {
-    const double r = a[i] * b[i] / top[0];
-    sum += to_fixed_point(r * r);
+    const double r = a[i] * b[i] * inv;
+    sum += to_fixed_point(r * r * kFixedPointOne);
   }
   sum_fixed_point({&sum, 1}, comm);
-  return top[0] * std::sqrt(from_fixed_point(sum, 1.0) / static_cast<double>(N_VGetLength(x)));
+  return top[0] * std::sqrt(from_fixed_point(sum, kFixedPointOne) /
+                            static_cast<double>(N_VGetLength(x)));
 }
 
 // ARKODE ERKStep, adaptive, one internal step per call. Serial: an NVECTOR_SERIAL over the

@@ -39,19 +39,21 @@ inline constexpr int kHaloCells = 3;
 
 // Sums of non-negative terms that do not depend on their order or on how they are split over
 // ranks, so that a run on P ranks reproduces the serial run bit for bit where a sum steers
-// it (the collision clock, ARKODE's error norm): every term t is divided by a global bound
-// top >= t and (t / top) is truncated to a 62-bit fixed-point integer; these add exactly in
-// 128 bits. The parts below 2^-62 top are dropped: a relative error of at most N 2^-62 for N
-// terms (2e-12 at N = 1e7).
+// it (the collision clock, ARKODE's error norm): with a global bound top >= every term t,
+// each t x scale, scale = 2^62 / top, is truncated to an integer below 2^63; these add
+// exactly in 128 bits. The parts below 2^-62 top are dropped: a relative error of at most
+// N 2^-62 for N terms (2e-12 at N = 1e7).
+__extension__ typedef unsigned __int128 FixedPointSum;  // GCC's 128-bit integer
 inline constexpr double kFixedPointOne = 4611686018427387904.0;  // 2^62
-inline std::uint64_t to_fixed_point(double fraction) {  // fraction in [0, 1]
-  return static_cast<std::uint64_t>(fraction * kFixedPointOne);
+inline double fixed_point_scale(double top) { return kFixedPointOne / top; }
+inline std::uint64_t to_fixed_point(double scaled) {  // scaled = t x scale, in [0, 2^62 (1 + eps)]
+  return static_cast<std::uint64_t>(static_cast<std::int64_t>(scaled));
 }
-inline double from_fixed_point(unsigned __int128 sum, double top) {
-  return top * (static_cast<double>(sum) / kFixedPointOne);
+inline double from_fixed_point(FixedPointSum sum, double scale) {
+  return static_cast<double>(sum) / scale;
 }
 // Completes the fixed-point sums over comm's ranks, in place (nothing with MPI_COMM_NULL).
-void sum_fixed_point(std::span<unsigned __int128> sums, MPI_Comm comm);
+void sum_fixed_point(std::span<FixedPointSum> sums, MPI_Comm comm);
 
 class Decomposition {
  public:
@@ -89,6 +91,7 @@ class Decomposition {
   void sum(std::span<double> v) const;
   void max(std::span<double> v) const;
   void min(std::span<double> v) const;
+  void sum_fixed(std::span<FixedPointSum> v) const;  // sum_fixed_point over comm()
   // A field of owned cells (compact) of every rank -> the global field (j nx + i) on rank 0
   // (empty elsewhere); and the global field -> this rank's owned cells.
   std::vector<double> gather(const double* compact) const;
@@ -97,8 +100,12 @@ class Decomposition {
   std::vector<double> gather_state(const std::vector<double>& local) const;
   std::vector<double> extract_state(const std::vector<double>& global) const;
 
-  // Wall time spent in exchange() and the reductions since construction.
+  // Since construction: wall time in exchange(), the reductions and gathers; the halo bytes
+  // and messages this rank sent; its collective calls (reductions and gathers).
   double communication_seconds() const { return comm_seconds_; }
+  double halo_bytes_sent() const { return bytes_sent_; }
+  long messages_sent() const { return messages_sent_; }
+  long collectives() const { return collectives_; }
   std::string describe() const;  // "2 x 1 ranks, blocks of 25-26 x 50 cells, halo 5"
 
  private:
@@ -113,7 +120,8 @@ class Decomposition {
   Grid global_, block_;
   int i0_ = 0, j0_ = 0, ni_ = 0, nj_ = 0, hx_ = 0, hy_ = 0;  // hx_, hy_: halo in x, y (0 or halo)
   OwnedCells owned_;
-  mutable double comm_seconds_ = 0.0;
+  mutable double comm_seconds_ = 0.0, bytes_sent_ = 0.0;
+  mutable long messages_sent_ = 0, collectives_ = 0;
   mutable std::vector<double> send_, recv_;
 };
 
