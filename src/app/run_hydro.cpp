@@ -236,6 +236,10 @@ HydroProblem::HydroProblem(const cases::CaseDocument& c, ProcessGrid ranks) {
   rhs = std::make_unique<hydro::RightHandSide>(grid, *transport, *frame,
                                                limiter_of(c.get_string("hydro.limiter")),
                                                std::move(list), decomposition.get());
+  if (c.get_string("hydro.integrator") == "arkode_imex")
+    rhs->set_implicit(c.get_string_array("hydro.implicit"));
+  // arkode_erk's error norm holds the clock: its last bits must not depend on the ranks.
+  rhs->set_reproducible_sums(c.get_string("hydro.integrator") == "arkode_erk");
   initial.kind = c.get_string("hydro.initial.kind");
   initial.theta0 = c.get_float("hydro.initial.theta");
   if (c.has("hydro.initial.amplitude")) {

@@ -144,6 +144,14 @@ void add_hydro_schema(Schema& s) {
                .min = 2,
                .max = 5,
                .when = {hydro, adaptive}});
+  k.push_back({.path = "hydro.implicit",
+               .type = ValueType::kStringArray,
+               .description = "arkode_imex: the effects in ARKODE's implicit part (Newton, KLU); "
+                              "the others, the frame terms and the clock explicit (default: the "
+                              "fastest split measured, docs/hydro.md)",
+               .default_toml = "[\"heat_conduction\"]",
+               .choices = effects,
+               .when = {hydro, {"hydro.integrator", {"arkode_imex"}}}});
   k.push_back(
       {.path = "hydro.end.unit",
        .type = ValueType::kString,
@@ -287,6 +295,14 @@ void add_hydro_schema(Schema& s) {
   s.cross_checks.push_back(
       {.when = {hydro, {"hydro.integrator", {"arkode_imex"}}},
        .check = [](const CaseDocument& c, std::vector<Diagnostic>& d) {
+         const auto eff = c.get_string_array("hydro.effects");
+         for (const auto& name : c.get_string_array("hydro.implicit"))
+           if (std::find(eff.begin(), eff.end(), name) == eff.end())
+             d.push_back(c.problem(
+                 "hydro.implicit",
+                 fmt::format("{} is not in hydro.effects: an implicit effect must be one the "
+                             "case simulates",
+                             name)));
          // SUNDIALS 6.4 has default IMEX pairs of order 3, 4 and 5 only (arkode_arkstep.h);
          // asked for 2 it silently takes 3.
          if (c.get_int("hydro.order") < 3)

@@ -1,4 +1,5 @@
-// arkode_imex: ARKODE ARKStep with the hydro right-hand side split by each effect's Part
+// arkode_imex: ARKODE ARKStep with the hydro right-hand side split by each effect's part
+// (RightHandSide::part: the effect's own Part, or as hydro.implicit chooses)
 // (time_steppers.hpp has the method; implicit_jacobian.hpp the Newton matrix).
 #include <arkode/arkode_arkstep.h>
 #include <cholmod.h>
@@ -17,11 +18,6 @@
 
 namespace viscogas::hydro {
 namespace {
-
-bool has_implicit_effects(const RightHandSide& rhs) {
-  return std::any_of(rhs.effects().begin(), rhs.effects().end(),
-                     [](const auto& e) { return e->part() == Part::kImplicit; });
-}
 
 // nu > 0 and Theta > 0 in every cell: the states the right-hand side is defined for.
 bool admissible(const StateLayout& L, const double* y) {
@@ -145,7 +141,7 @@ class ArkodeImex final : public TimeStepper {
   }
 
   void create(RightHandSide& rhs, double tau, const std::vector<double>& y) {
-    const bool implicit = has_implicit_effects(rhs);
+    const bool implicit = rhs.has_implicit();
     if (implicit) jacobian_ = std::make_unique<ImplicitJacobian>(rhs);
     mem_ = ARKStepCreate(fe, implicit ? fi : nullptr, tau, y_, ctx_);
     if (!mem_) throw std::runtime_error("ARKStepCreate failed");

@@ -19,11 +19,25 @@ RightHandSide::RightHandSide(Grid grid, const Transport& transport, const Refere
       frame_(frame),
       limiter_(limiter),
       effects_(std::move(effects)) {
-  for (const auto& e : effects_) needs_all_ |= e->needs();
+  for (const auto& e : effects_) {
+    needs_all_ |= e->needs();
+    parts_.push_back(e->part());
+  }
   if (dec_) {
     padded_.resize(4 * block_.cells());
     padded_dy_.resize(4 * block_.cells());
   }
+}
+
+bool RightHandSide::has_implicit() const {
+  return std::find(parts_.begin(), parts_.end(), Part::kImplicit) != parts_.end();
+}
+
+void RightHandSide::set_implicit(const std::vector<std::string>& names) {
+  for (std::size_t q = 0; q < effects_.size(); ++q)
+    parts_[q] = std::find(names.begin(), names.end(), effects_[q]->name()) != names.end()
+                    ? Part::kImplicit
+                    : Part::kExplicit;
 }
 
 OwnedCells RightHandSide::owned_global() const {
@@ -150,18 +164,15 @@ void RightHandSide::evaluate(double tau, const double* y, double* dy, Which whic
   Tendency out{t, t + nb, t + 2 * nb, t + 3 * nb};
 
   unsigned needs = dt_fe ? stability_needs() : 0u;
-  for (const auto& e : effects_) {
-    const bool take =
-        which == Which::kAll || (which == Which::kExplicit) == (e->part() == Part::kExplicit);
-    if (take) needs |= e->needs();
-  }
+  auto take = [&](std::size_t q) {
+    return which == Which::kAll || (which == Which::kExplicit) == (parts_[q] == Part::kExplicit);
+  };
+  for (std::size_t q = 0; q < effects_.size(); ++q)
+    if (take(q)) needs |= effects_[q]->needs();
   derive(c, f, needs);
   if (dt_fe) *dt_fe = stable_step(c, f);
-  for (const auto& e : effects_) {
-    const bool take =
-        which == Which::kAll || (which == Which::kExplicit) == (e->part() == Part::kExplicit);
-    if (take) e->add(c, f, derived_, out);
-  }
+  for (std::size_t q = 0; q < effects_.size(); ++q)
+    if (take(q)) effects_[q]->add(c, f, derived_, out);
   if (which != Which::kImplicit) {
     // Frame terms: -(lambda/2) p and -lambda Theta (zero if the frame does not cool).
     const double lambda = frame_.lambda(tau);
@@ -176,44 +187,52 @@ void RightHandSide::evaluate(double tau, const double* y, double* dy, Which whic
   if (dec_)
     for (std::size_t q = 0; q < 4; ++q) dec_->from_block(t + q * nb, dy + q * n);
   dy[layout_.clock()] = 0.0;
-  if (which != Which::kImplicit) {
-    // Collision clock, from the owned cells of every rank: mass and heat summed in fixed
-    // point (decomposition.hpp), the same bits whatever the number of ranks. First the
-    // bounds: max nu, max nu Theta, and -min of both with a sum that is not finite if a
-    // value is not (one branch-free pass).
-    double top_mass = 0.0, top_heat = 0.0, negative = -INFINITY, all = 0.0;
+  if (which != Which::kImplicit) dy[layout_.clock()] = clock_rate(c, f);
+}
+
+double RightHandSide::clock_rate(const Context& c, const Fields& f) const {
+  // Plain sums, serial and not reproducible_sums(): the cheapest.
+  if (!reproducible_) {
+    double mass = 0.0, heat = 0.0;
     for_owned(c, [&](std::size_t k) {
-      const double heat = f.nu[k] * f.theta[k];
-      top_mass = std::max(top_mass, f.nu[k]);
-      top_heat = std::max(top_heat, heat);
-      negative = std::max(negative, -std::min(f.nu[k], heat));
-      all += heat;
+      mass += f.nu[k];
+      heat += f.nu[k] * f.theta[k];
     });
-    double bound[4] = {top_mass, top_heat, negative, std::isfinite(all) ? 0.0 : 1.0};
-    max(bound);
-    double rate;
-    if (bound[3] == 0.0 && bound[2] <= 0.0 && bound[0] > 0.0 && bound[1] > 0.0) {
-      const double scale_mass = fixed_point_scale(bound[0]), scale_heat = fixed_point_scale(bound[1]);
-      FixedPointSum mass = 0, heat = 0;
-      for_owned(c, [&](std::size_t k) {
-        mass += to_fixed_point(f.nu[k] * scale_mass);
-        heat += to_fixed_point(f.nu[k] * f.theta[k] * scale_heat);
-      });
-      FixedPointSum sums[2] = {mass, heat};
-      if (dec_) dec_->sum_fixed(sums);
-      rate = 0.5 * std::sqrt(from_fixed_point(sums[1], scale_heat) /
-                             from_fixed_point(sums[0], scale_mass));
-    } else {  // a state that a step will refuse (a negative or non-finite value): plain sums
-      double sums[2] = {0.0, 0.0};
-      for_owned(c, [&](std::size_t k) {
-        sums[0] += f.nu[k];
-        sums[1] += f.nu[k] * f.theta[k];
-      });
-      sum(sums);
-      rate = 0.5 * std::sqrt(std::max(sums[1] / sums[0], 0.0));
-    }
-    dy[layout_.clock()] = rate;
+    return 0.5 * std::sqrt(std::max(heat / mass, 0.0));
   }
+  // Mass and heat in fixed point (decomposition.hpp), the same bits whatever the number of
+  // ranks. First the bounds: max nu, max nu Theta, and -min of both with a sum that is not
+  // finite if a value is not (one branch-free pass).
+  double top_mass = 0.0, top_heat = 0.0, negative = -INFINITY, all = 0.0;
+  for_owned(c, [&](std::size_t k) {
+    const double heat = f.nu[k] * f.theta[k];
+    top_mass = std::max(top_mass, f.nu[k]);
+    top_heat = std::max(top_heat, heat);
+    negative = std::max(negative, -std::min(f.nu[k], heat));
+    all += heat;
+  });
+  double bound[4] = {top_mass, top_heat, negative, std::isfinite(all) ? 0.0 : 1.0};
+  max(bound);
+  if (bound[3] == 0.0 && bound[2] <= 0.0 && bound[0] > 0.0 && bound[1] > 0.0) {
+    const double scale_mass = fixed_point_scale(bound[0]), scale_heat = fixed_point_scale(bound[1]);
+    FixedPointSum mass = 0, heat = 0;
+    for_owned(c, [&](std::size_t k) {
+      mass += to_fixed_point(f.nu[k] * scale_mass);
+      heat += to_fixed_point(f.nu[k] * f.theta[k] * scale_heat);
+    });
+    FixedPointSum sums[2] = {mass, heat};
+    if (dec_) dec_->sum_fixed(sums);
+    return 0.5 *
+           std::sqrt(from_fixed_point(sums[1], scale_heat) / from_fixed_point(sums[0], scale_mass));
+  }
+  // A state that a step will refuse (a negative or non-finite value): plain sums.
+  double sums[2] = {0.0, 0.0};
+  for_owned(c, [&](std::size_t k) {
+    sums[0] += f.nu[k];
+    sums[1] += f.nu[k] * f.theta[k];
+  });
+  sum(sums);
+  return 0.5 * std::sqrt(std::max(sums[1] / sums[0], 0.0));
 }
 
 unsigned RightHandSide::stability_needs() const {

@@ -1,8 +1,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <string>
 #include <functional>
+#include <string>
 #include <viscogas/hydro/decomposition.hpp>
 #include <viscogas/hydro/simulation.hpp>
 
@@ -40,7 +40,7 @@ std::optional<BadValue> first_bad_value(const StateLayout& L, const double* y) {
   for (std::size_t f = 0; f < 4; ++f)
     for (std::size_t k = 0; k < L.n; ++k) {
       const double v = y[f * L.n + k];
-      if (!std::isfinite(v) || ((f == 0 || f == 3) && v <= 0.0)) return BadValue{names[f], k, v};
+      if (!std::isfinite(v) || ((f == 0 || f == 3) && v <= 0.0)) return BadValue{names[f], k, v, f};
     }
   return std::nullopt;
 }
@@ -54,12 +54,11 @@ std::optional<BadValue> global_bad_value(const RightHandSide& rhs, const std::ve
   const OwnedCells o = rhs.owned_global();
   const auto ni = static_cast<std::size_t>(o.i1 - o.i0);
   const double total = static_cast<double>(rhs.grid().cells());
-  double key = INFINITY, field = 0;
+  double key = INFINITY;  // field x cells + cell: the serial search order
   if (local) {
-    field = local->field[0] == 'n' ? 0 : local->field[2] == 'x' ? 1 : local->field[2] == 'y' ? 2 : 3;
     const auto cell = rhs.grid().index(o.i0 + static_cast<int>(local->cell % ni),
                                        o.j0 + static_cast<int>(local->cell / ni));
-    key = field * total + static_cast<double>(cell);
+    key = static_cast<double>(local->field_index) * total + static_cast<double>(cell);
   }
   double first = key;
   rhs.min({&first, 1});
@@ -69,7 +68,7 @@ std::optional<BadValue> global_bad_value(const RightHandSide& rhs, const std::ve
   const char* names[] = {"nu", "p_x", "p_y", "Theta"};
   const auto f = static_cast<std::size_t>(first / total);
   return BadValue{names[f], static_cast<std::size_t>(first - static_cast<double>(f) * total),
-                  value};
+                  value, f};
 }
 
 // The status of a run whose step from `last` (the diagnostics of the last finite state) to

@@ -153,3 +153,38 @@ TEST_CASE("the ARKODE steppers run to a collision count, which has no end time",
     CHECK(r.series.back().collisions < 21.0);
   }
 }
+
+TEST_CASE("hydro.implicit chooses the IMEX split: the parts add up to F, the Jacobian follows",
+          "[unit]") {
+  Setup s(12, 10, 120.0, kAllEffects);
+  auto y = s.initial(noise(10.0, 5));
+  const std::size_t n = y.size();
+  const auto L = s.rhs->layout();
+  std::vector<double> all(n), ex(n), im(n);
+  hydro::ImplicitJacobian with_viscosity(*s.rhs);  // the effects' own parts: viscosity implicit
+  s.rhs->set_implicit({"heat_conduction", "density_heat_flux"});
+  for (std::size_t q = 0; q < s.rhs->effects().size(); ++q) {
+    const auto name = s.rhs->effects()[q]->name();
+    CHECK((s.rhs->part(q) == hydro::Part::kImplicit) ==
+          (name == "heat_conduction" || name == "density_heat_flux"));
+  }
+  s.rhs->evaluate(2.0, y.data(), all.data());
+  s.rhs->evaluate(2.0, y.data(), ex.data(), hydro::Which::kExplicit);
+  s.rhs->evaluate(2.0, y.data(), im.data(), hydro::Which::kImplicit);
+  double scale = 0.0, worst = 0.0, momentum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    scale = std::max(scale, std::abs(all[i]));
+    worst = std::max(worst, std::abs(ex[i] + im[i] - all[i]));
+  }
+  for (std::size_t k = 0; k < L.n; ++k)
+    momentum = std::max({momentum, std::abs(im[L.px() + k]), std::abs(im[L.py() + k])});
+  CHECK(worst <= 1e-13 * scale);  // the same terms summed in another order
+  CHECK(momentum == 0.0);         // nothing implicit acts on p with viscosity explicit
+  // Without viscosity the implicit part couples Theta to nu and Theta only: fewer nonzeros.
+  hydro::ImplicitJacobian without(*s.rhs);
+  INFO("nonzeros with viscosity implicit " << with_viscosity.nonzeros() << ", without "
+                                           << without.nonzeros());
+  CHECK(without.nonzeros() < with_viscosity.nonzeros());
+  s.rhs->set_implicit({});
+  CHECK_FALSE(s.rhs->has_implicit());
+}

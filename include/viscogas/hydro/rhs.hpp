@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 #include <viscogas/hydro/effect.hpp>
 #include <viscogas/hydro/frame.hpp>
@@ -39,6 +40,11 @@ class RightHandSide {
   const StateLayout& layout() const { return layout_; }
   const Decomposition* decomposition() const { return dec_; }
   const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
+  // Which part of an IMEX split effect q is in: its own part() unless set_implicit() chose.
+  Part part(std::size_t q) const { return parts_[q]; }
+  bool has_implicit() const;
+  // The effects named here implicit, all others explicit (hydro.implicit).
+  void set_implicit(const std::vector<std::string>& names);
   const ReferenceFrame& frame() const { return frame_; }
   const Transport& transport() const { return transport_; }
 
@@ -52,6 +58,12 @@ class RightHandSide {
   Fields block_fields(const double* y, std::vector<double>& scratch) const;
   // Face velocities (w = p / face-mean nu) on block(), for diagnostics.
   void face_velocities(const Fields& f, std::vector<double>& wx, std::vector<double>& wy) const;
+  // Whether the collision clock's sums are taken in fixed point (decomposition.hpp): the
+  // same bits on any number of ranks, at ~2% of a step's cost. Always with a decomposition;
+  // a serial run needs it where the clock's last bits steer it (arkode_erk, whose error norm
+  // holds the clock: HydroProblem sets it), so that it is bit for bit the run on P ranks.
+  void set_reproducible_sums(bool on) { reproducible_ = on || dec_; }
+  bool reproducible_sums() const { return reproducible_; }
   // Global sums, maxima and minima over the ranks, in place (nothing when serial).
   void sum(std::span<double> v) const;
   void max(std::span<double> v) const;
@@ -62,6 +74,7 @@ class RightHandSide {
   void derive(const Context& c, const Fields& f, unsigned needs);
   unsigned stability_needs() const;
   double stable_step(const Context& c, const Fields& f) const;
+  double clock_rate(const Context& c, const Fields& f) const;  // dC/dtau
 
   Grid grid_;
   const Decomposition* dec_;
@@ -73,10 +86,12 @@ class RightHandSide {
   const ReferenceFrame& frame_;
   Limiter limiter_;
   std::vector<std::unique_ptr<Effect>> effects_;
+  std::vector<Part> parts_;  // of each effect
   unsigned needs_all_ = 0;
   Derived derived_;
   std::vector<double> padded_, padded_dy_;  // with a decomposition: y and dy on the block
   long evaluations_ = 0;
+  bool reproducible_ = false;
 };
 
 }  // namespace viscogas::hydro

@@ -35,6 +35,7 @@ struct BadValue {
   const char* field;
   std::size_t cell;
   double value;
+  std::size_t field_index = 0;  // 0-3: nu, p_x, p_y, Theta
 };
 std::optional<BadValue> first_bad_value(const StateLayout& L, const double* y);
 

@@ -17,7 +17,7 @@
 //   arkode_erk  SUNDIALS ARKODE ERKStep, adaptive with rtol/atol; `order` picks ARKODE's
 //               default table of that order (4: Zonneveld 5(3)4).
 //   arkode_imex SUNDIALS ARKODE ARKStep, additive Runge-Kutta (IMEX), adaptive with
-//               rtol/atol: the effects with Part::kImplicit (the diffusive terms) implicit,
+//               rtol/atol: the effects of hydro.implicit (RightHandSide::part) implicit,
 //               the rest, the frame terms and the clock explicit; Newton iterations with the
 //               sparse Jacobian of implicit_jacobian.hpp factored by KLU (SuiteSparse),
 //               ordered by METIS nested dissection (CHOLMOD).
