@@ -13,7 +13,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # MPI before SUNDIALS: its parallel vector needs it (the hydro's domain decomposition).
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(SUNDIALS 6 REQUIRED COMPONENTS arkode cvode nvecserial nvecparallel sunmatrixsparse
-             sunmatrixdense sunlinsolklu sunlinsoldense)
+             sunmatrixdense sunlinsolklu sunlinsoldense sunlinsolspgmr)
 set(HDF5_PREFER_PARALLEL OFF)
 find_package(HDF5 REQUIRED COMPONENTS C)
 if(HDF5_IS_PARALLEL)
@@ -76,7 +76,7 @@ viscogas_library(hydro src/hydro/grid.cpp src/hydro/frame.cpp src/hydro/transpor
                  src/hydro/effects/heat_conduction.cpp src/hydro/effects/density_heat_flux.cpp
                  src/hydro/effects/cooling.cpp)
 target_link_libraries(viscogas_hydro PUBLIC viscogas_physics SUNDIALS::arkode SUNDIALS::nvecserial
-                      SUNDIALS::nvecparallel MPI::MPI_CXX fmt::fmt
+                      SUNDIALS::nvecparallel SUNDIALS::sunlinsolspgmr SUNDIALS::HYPRE MPI::MPI_CXX fmt::fmt
                       SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu ${CHOLMOD_LIBRARY})
 target_include_directories(viscogas_hydro SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 

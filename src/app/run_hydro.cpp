@@ -263,6 +263,7 @@ HydroProblem::HydroProblem(const cases::CaseDocument& c, ProcessGrid ranks) {
     stepper.atol = c.get_float("hydro.atol");
     stepper.order = static_cast<int>(c.get_int("hydro.order"));
   }
+  if (c.has("hydro.implicit_solver")) stepper.implicit_solver = c.get_string("hydro.implicit_solver");
   const auto unit_name = c.get_string("hydro.end.unit");
   settings.end_unit = unit_name == "collisions" ? hydro::EndUnit::kCollisions
                       : unit_name == "tau"      ? hydro::EndUnit::kTau

@@ -23,7 +23,7 @@ void add_hydro_schema(Schema& s) {
     all_effects += (all_effects.size() > 1 ? ", \"" : "\"") + e.name + "\"";
   }
   all_effects += "]";
-  const Condition fixed_step{"hydro.integrator", {"ssp_rk3", "ssp_rk54", "tvd_ms4"}};
+  const Condition fixed_step{"hydro.integrator", {"ssp_rk3", "ssp_rk54", "tvd_ms4", "ssp_rk3_rkl2"}};
   const Condition adaptive{"hydro.integrator", {"arkode_erk", "arkode_imex"}};
   const Condition modes{"hydro.initial.kind",
                         {"shear_mode", "longitudinal_mode", "density_mode", "temperature_mode"}};
@@ -144,6 +144,15 @@ void add_hydro_schema(Schema& s) {
                .min = 2,
                .max = 5,
                .when = {hydro, adaptive}});
+  k.push_back({.path = "hydro.implicit_solver",
+               .type = ValueType::kString,
+               .description = "arkode_imex's Newton solves: \"klu\", sparse LU of the Jacobian; "
+                              "\"gmres_pfmg\", matrix-free GMRES preconditioned by hypre's PFMG "
+                              "multigrid on heat conduction (hydro.implicit = [\"heat_conduction\"] "
+                              "only; docs/hydro.md)",
+               .default_toml = "\"klu\"",
+               .choices = {"klu", "gmres_pfmg"},
+               .when = {hydro, {"hydro.integrator", {"arkode_imex"}}}});
   k.push_back({.path = "hydro.implicit",
                .type = ValueType::kStringArray,
                .description = "arkode_imex: the effects in ARKODE's implicit part (Newton, KLU); "
@@ -303,6 +312,12 @@ void add_hydro_schema(Schema& s) {
                  fmt::format("{} is not in hydro.effects: an implicit effect must be one the "
                              "case simulates",
                              name)));
+         if (c.get_string("hydro.implicit_solver") == "gmres_pfmg" &&
+             c.get_string_array("hydro.implicit") != std::vector<std::string>{"heat_conduction"})
+           d.push_back(c.problem(
+               "hydro.implicit_solver",
+               "gmres_pfmg preconditions heat conduction alone: it needs hydro.implicit = "
+               "[\"heat_conduction\"] (use klu for other implicit effects)"));
          // SUNDIALS 6.4 has default IMEX pairs of order 3, 4 and 5 only (arkode_arkstep.h);
          // asked for 2 it silently takes 3.
          if (c.get_int("hydro.order") < 3)

@@ -166,21 +166,14 @@ void Decomposition::exchange(std::span<double* const> fields) const {
                 neighbour(0, 1));
 }
 
-void Decomposition::sum(std::span<double> v) const {
+void Decomposition::reduce(std::span<double> v, MPI_Op op) const {
   Timed t(comm_seconds_);
-  MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_SUM, comm_);
+  MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, op, comm_);
   ++collectives_;
 }
-void Decomposition::max(std::span<double> v) const {
-  Timed t(comm_seconds_);
-  MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MAX, comm_);
-  ++collectives_;
-}
-void Decomposition::min(std::span<double> v) const {
-  Timed t(comm_seconds_);
-  MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MIN, comm_);
-  ++collectives_;
-}
+void Decomposition::sum(std::span<double> v) const { reduce(v, MPI_SUM); }
+void Decomposition::max(std::span<double> v) const { reduce(v, MPI_MAX); }
+void Decomposition::min(std::span<double> v) const { reduce(v, MPI_MIN); }
 
 void Decomposition::sum_fixed(std::span<FixedPointSum> v) const {
   Timed t(comm_seconds_);

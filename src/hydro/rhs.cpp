@@ -235,6 +235,12 @@ double RightHandSide::clock_rate(const Context& c, const Fields& f) const {
   return 0.5 * std::sqrt(std::max(sums[1] / sums[0], 0.0));
 }
 
+const Derived& RightHandSide::derived_at(double tau, const double* y, unsigned needs) {
+  const Context c = context(tau);
+  derive(c, block_fields(y, padded_), needs);
+  return derived_;
+}
+
 unsigned RightHandSide::stability_needs() const {
   return needs_all_ | kFaceVelocity | kTemperature;
 }
@@ -251,6 +257,10 @@ double RightHandSide::stable_step(const Context& c, const Fields& f) const {
       2.0 * r.diffusivity * (1.0 / (grid_.hx * grid_.hx) + 1.0 / (grid_.hy * grid_.hy));
   // Stiff source terms (frame and cooling) are O(delta') ~ 0.05 per unit tau; bound them too.
   const double source = std::abs(frame_.lambda(tau)) * 2.0;
+  const double diffusive =
+      2.0 * r.diffusivity * (1.0 / (grid_.hx * grid_.hx) + 1.0 / (grid_.hy * grid_.hy));
+  last_bounds_ = {1.0 / std::max(rate - diffusive + source, 1e-300),
+                  1.0 / std::max(diffusive, 1e-300)};
   return 1.0 / std::max(rate + source, 1e-300);
 }
 

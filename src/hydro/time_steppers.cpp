@@ -51,6 +51,81 @@ class SspRk3 final : public TimeStepper {
   Vec f_, u1_, u2_;
 };
 
+// ssp_rk3_rkl2: the diffusive effects (those whose RightHandSide::part is implicit:
+// viscosity, heat_conduction, density_heat_flux) by Runge-Kutta-Legendre super-time-stepping,
+// the rest by ssp_rk3, Strang-split: D(dt/2) H(dt) D(dt/2). H's step is cfl x its own
+// forward-Euler bound (advection, sound, the sources), without diffusion; each D(dt/2) is one
+// s-stage RKL2 step (Meyer, Balsara & Aslam, J. Comput. Phys. 257, 594 (2014), Eqs. 16-17),
+// stable for dt/2 <= dt_FE,D (s^2 + s - 2) / 4, with s the smallest such (at least 2) and
+// dt_FE,D the diffusive forward-Euler bound at the step's start with the margin cfl.
+class SspRk3Rkl2 final : public TimeStepper {
+ public:
+  SspRk3Rkl2(const StepperOptions& o, std::size_t n)
+      : cfl_(o.cfl), f_(n), f0_(n), u1_(n), u2_(n), y0_(n), ym1_(n), ym2_(n) {}
+  std::string name() const override { return "ssp_rk3_rkl2"; }
+  double step(RightHandSide& rhs, double tau, Vec& y, double max_dt) override {
+    // F_D at y and both bounds from one evaluation: the first RKL2 stage's L(Y_0).
+    double dt_fe = 0.0;
+    rhs.evaluate(tau, y.data(), f0_.data(), Which::kImplicit, &dt_fe);
+    const auto bounds = rhs.last_step_bounds();
+    const double dt = std::min(max_dt, cfl_ * kRk3C * bounds.hyperbolic);
+    const int s = stages(0.5 * dt, cfl_ * bounds.diffusive);
+    rkl2(rhs, tau, y, 0.5 * dt, s, true);
+    // H(dt): ssp_rk3 on the explicit part (with the frame terms and the clock).
+    rhs.evaluate(tau, y.data(), f_.data(), Which::kExplicit);
+    combine(u1_, 1.0, y, 0.0, y, dt, f_);
+    rhs.evaluate(tau + dt, u1_.data(), f_.data(), Which::kExplicit);
+    combine(u2_, 0.75, y, 0.25, u1_, 0.25 * dt, f_);
+    rhs.evaluate(tau + 0.5 * dt, u2_.data(), f_.data(), Which::kExplicit);
+    combine(y, 1.0 / 3.0, y, 2.0 / 3.0, u2_, 2.0 / 3.0 * dt, f_);
+    rkl2(rhs, tau + 0.5 * dt, y, 0.5 * dt, s, false);
+    ++steps_;
+    stages_ += 2 * s;
+    return dt;
+  }
+
+ protected:
+  std::vector<StepperCounter> own_counters() const override {
+    return {{"rkl2_stages", stages_}};
+  }
+
+ private:
+  // The fewest stages s >= 2 with h <= dt_fe (s^2 + s - 2) / 4.
+  static int stages(double h, double dt_fe) {
+    const double ratio = h / std::max(dt_fe, 1e-300);
+    int s = static_cast<int>(std::ceil(0.5 * (-1.0 + std::sqrt(9.0 + 16.0 * ratio))));
+    s = std::max(s, 2);
+    while (0.25 * (s * s + s - 2) < ratio) ++s;  // round-off of the root
+    return s;
+  }
+  // One RKL2 step of h on the diffusive part; f0_ holds F_D(y) if `have_f0`.
+  void rkl2(RightHandSide& rhs, double tau, Vec& y, double h, int s, bool have_f0) {
+    if (!have_f0) rhs.evaluate(tau, y.data(), f0_.data(), Which::kImplicit);
+    const double w1 = 4.0 / (s * s + s - 2.0);
+    auto b = [](int j) { return j < 2 ? 1.0 / 3.0 : (j * j + j - 2.0) / (2.0 * j * (j + 1.0)); };
+    y0_ = y;
+    ym2_ = y;  // Y_{j-2}
+    for (std::size_t i = 0; i < y.size(); ++i) ym1_[i] = y[i] + b(1) * w1 * h * f0_[i];  // Y_1
+    // Stage times (F_D depends on tau through delta'(T_h) only): c_1 = w1 / 3, then
+    // c_j = (j^2 + j - 2) / (s^2 + s - 2), so that c_s = 1.
+    auto c = [&](int j) { return j == 1 ? w1 / 3.0 : (j * j + j - 2.0) / (s * s + s - 2.0); };
+    for (int j = 2; j <= s; ++j) {
+      const double mu = (2.0 * j - 1.0) / j * b(j) / b(j - 1);
+      const double nu = -(j - 1.0) / j * b(j) / b(j - 2);
+      const double mu_t = mu * w1, gamma_t = -(1.0 - b(j - 1)) * mu_t;
+      rhs.evaluate(tau + c(j - 1) * h, ym1_.data(), f_.data(), Which::kImplicit);
+      for (std::size_t i = 0; i < y.size(); ++i)
+        y[i] = mu * ym1_[i] + nu * ym2_[i] + (1.0 - mu - nu) * y0_[i] + mu_t * h * f_[i] +
+               gamma_t * h * f0_[i];
+      std::swap(ym2_, ym1_);
+      ym1_ = y;  // Y_j
+    }
+  }
+  double cfl_;
+  long stages_ = 0;
+  Vec f_, f0_, u1_, u2_, y0_, ym1_, ym2_;
+};
+
 // Spiteri-Ruuth SSPRK(5,4) in Shu-Osher form; the stage times c_i are those of the method.
 struct Rk54 {
   Vec f, u1, u2, u3, u4, f3;
@@ -353,12 +428,12 @@ double arkode_output_time(double tau, double max_dt) {
 
 const std::vector<std::string>& time_stepper_names() {
   static const std::vector<std::string> names = {"ssp_rk3", "ssp_rk54", "tvd_ms4", "arkode_erk",
-                                                 "arkode_imex"};
+                                                 "arkode_imex", "ssp_rk3_rkl2"};
   return names;
 }
 
 double ssp_coefficient(const std::string& method) {
-  if (method == "ssp_rk3") return kRk3C;
+  if (method == "ssp_rk3" || method == "ssp_rk3_rkl2") return kRk3C;
   if (method == "ssp_rk54") return kRk54C;
   if (method == "tvd_ms4") return kMsC;
   return 0.0;
@@ -367,6 +442,7 @@ double ssp_coefficient(const std::string& method) {
 std::unique_ptr<TimeStepper> make_time_stepper(const StepperOptions& o, std::size_t n) {
   if (o.method == "ssp_rk3") return std::make_unique<SspRk3>(o, n);
   if (o.method == "ssp_rk54") return std::make_unique<SspRk54>(o, n);
+  if (o.method == "ssp_rk3_rkl2") return std::make_unique<SspRk3Rkl2>(o, n);
   if (o.method == "tvd_ms4") return std::make_unique<TvdMs4>(o, n);
   if (o.method == "arkode_erk") return std::make_unique<ArkodeErk>(o, n);
   if (o.method == "arkode_imex") return make_arkode_imex(o, n);

@@ -37,6 +37,8 @@ expect 2 "--set hydro.cfl=0.5: hydro.cfl: this key applies only when" -- "$bin" 
 # hydro.implicit names effects of the case only.
 expect 2 "hydro.implicit: viscosity is not in hydro.effects" -- "$bin" check prl2004-hd --set hydro.integrator=arkode_imex --set 'hydro.effects=["advection", "pressure", "heat_conduction", "cooling"]' --set 'hydro.implicit=["viscosity"]'
 expect 0 "prl2004-hd: ok" -- "$bin" check prl2004-hd --set hydro.integrator=arkode_imex --set 'hydro.implicit=["viscosity", "heat_conduction"]'
+expect 2 "gmres_pfmg preconditions heat conduction alone" -- "$bin" check prl2004-hd --set hydro.integrator=arkode_imex --set hydro.implicit_solver=gmres_pfmg --set 'hydro.implicit=["heat_conduction", "viscosity"]'
+expect 0 "prl2004-hd: ok" -- "$bin" check prl2004-hd --set hydro.integrator=arkode_imex --set hydro.implicit_solver=gmres_pfmg
 # Snapshots after an end in collisions: a note before the run, not an error.
 expect 0 "note: output.snapshots: C = 800, 2000 after the end" -- "$bin" check md-quick --set md.end.value=500
 also "md-quick: ok"

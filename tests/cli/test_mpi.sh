@@ -23,7 +23,7 @@ compare() { /usr/bin/python3 "$here/compare_runs.py" "$@" || fail=1; }
 steps() { /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['integrator']['steps'])" "$1/summary.json"; }
 
 # Per stepper, an end in collisions per particle that takes at least 500 steps on 50 x 50.
-for spec in ssp_rk3:350 ssp_rk54:450 tvd_ms4:100 arkode_erk:60; do
+for spec in ssp_rk3:350 ssp_rk54:450 tvd_ms4:100 arkode_erk:60 ssp_rk3_rkl2:500; do
   st="${spec%%:*}" end="${spec##*:}"
   set_=(--quiet --set hydro.integrator="$st" --set hydro.end.value="$end"
         --set "output.snapshots=[$((end / 2)), $end]")

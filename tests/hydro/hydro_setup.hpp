@@ -59,9 +59,11 @@ struct Setup {
   }
 
   hydro::RunResult run(std::vector<double> y, const std::string& method, double end_tau,
-                       double cfl = 0.8, std::vector<int> modes = {}, double rtol = 1e-8) {
+                       double cfl = 0.8, std::vector<int> modes = {}, double rtol = 1e-8,
+                       const std::string& implicit_solver = "klu") {
     hydro::StepperOptions o;
     o.method = method;
+    o.implicit_solver = implicit_solver;
     o.cfl = cfl;
     o.rtol = rtol;
     o.atol = rtol * 1e-3;

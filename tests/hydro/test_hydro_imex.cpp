@@ -188,3 +188,44 @@ TEST_CASE("hydro.implicit chooses the IMEX split: the parts add up to F, the Jac
   s.rhs->set_implicit({});
   CHECK_FALSE(s.rhs->has_implicit());
 }
+
+TEST_CASE("arkode_imex with GMRES and PFMG agrees with its KLU path, in 1-2 linear iterations per Newton iteration",
+          "[validation]") {
+  // Heat conduction alone implicit (the only split gmres_pfmg takes). A temperature mode of
+  // the ideal gas with g2 held, against the KLU path on the same split (a direct solve of
+  // each Newton iteration): both end within the integration tolerance of each other, and the
+  // Krylov path needs no more than 2 linear iterations per Newton iteration (PFMG nearly
+  // inverts the operator).
+  hydro::TransportParams tp;
+  tp.eos = hydro::Eos::kIdeal;
+  tp.local_g2 = false;
+  const double k = 0.05, lx = 2.0 * std::numbers::pi / k;
+  hydro::RunResult r[2];
+  int m = 0;
+  for (const std::string solver : {"klu", "gmres_pfmg"}) {
+    Setup s(32, 32, lx, kAllEffects, "viscoelastic", tp);
+    s.rhs->set_implicit({"heat_conduction"});
+    hydro::InitialCondition ic;
+    ic.kind = "temperature_mode";
+    ic.amplitude = 1e-3;
+    r[m++] = s.run(s.initial(ic), "arkode_imex", 300.0, 0.8, {1}, 1e-7, solver);
+  }
+  REQUIRE(r[0].status == "completed");
+  REQUIRE(r[1].status == "completed");
+  const auto& a = r[0].series.back();
+  const auto& b = r[1].series.back();
+  // The mode's amplitude, as Theta_max - 1: decayed by heat conduction, the same on both.
+  const double da = a.theta_max - 1.0, db = b.theta_max - 1.0;
+  INFO("Theta_max - 1: klu " << da << ", gmres_pfmg " << db << "; steps " << r[0].steps << ", "
+                             << r[1].steps);
+  CHECK(da < 0.9e-3);
+  CHECK(std::abs(da - db) < 1e-3 * da);  // rtol 1e-7 on a state of O(1): 1e-4 of the mode
+  long newton = 0, linear = 0;
+  for (const auto& [name, value] : r[1].stepper_counters) {
+    if (name == "newton_iterations") newton = value;
+    if (name == "linear_iterations") linear = value;
+  }
+  INFO("Newton iterations " << newton << ", linear iterations " << linear);
+  CHECK(newton > 0);
+  CHECK(linear <= 2 * newton);
+}

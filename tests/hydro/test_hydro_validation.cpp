@@ -284,3 +284,38 @@ TEST_CASE("hydro run ending at a physical time lands on it", "[validation]") {
   REQUIRE(r.status == "completed");
   CHECK_THAT(r.series.back().time, WithinRel(1234.5, 1e-12));
 }
+
+TEST_CASE("ssp_rk3_rkl2: a temperature mode decays as ssp_rk3 has it, in far fewer steps",
+          "[validation]") {
+  // k = 0.05 on 64 cells (h = 1.96): heat conduction bounds ssp_rk3's step ~8x below the
+  // sound bound, which alone sets ssp_rk3_rkl2's (diffusion by RKL2 super-steps).
+  hydro::TransportParams tp;
+  tp.eos = hydro::Eos::kIdeal;
+  tp.local_g2 = false;
+  const double k = 0.05, lx = 2.0 * std::numbers::pi / k;
+  double amplitude[2] = {0, 0};
+  long steps[2] = {0, 0}, evaluations[2] = {0, 0};
+  double mass_drift = 0.0;
+  int m = 0;
+  for (const std::string method : {"ssp_rk3", "ssp_rk3_rkl2"}) {
+    Setup s(64, 4, lx, kAllEffects, "viscoelastic", tp);
+    hydro::InitialCondition ic;
+    ic.kind = "temperature_mode";
+    ic.amplitude = 1e-3;
+    const auto r = s.run(s.initial(ic), method, 400.0, 0.8);
+    REQUIRE(r.status == "completed");
+    amplitude[m] = r.series.back().theta_max - 1.0;
+    steps[m] = r.steps;
+    evaluations[m++] = r.rhs_evaluations;
+    mass_drift = std::abs(r.series.back().mass / r.series.front().mass - 1.0);
+  }
+  INFO("Theta_max - 1 at tau = 400: ssp_rk3 " << amplitude[0] << " (" << steps[0] << " steps, "
+                                              << evaluations[0] << " evaluations), ssp_rk3_rkl2 "
+                                              << amplitude[1] << " (" << steps[1] << ", "
+                                              << evaluations[1] << ")");
+  CHECK(amplitude[1] < 0.6e-3);  // decayed by heat conduction from 1e-3
+  CHECK(std::abs(amplitude[1] - amplitude[0]) < 1e-2 * amplitude[0]);
+  CHECK(steps[1] * 4 < steps[0]);
+  CHECK(evaluations[1] < evaluations[0]);
+  CHECK(mass_drift < 1e-13);  // every RKL2 stage is a combination of flux-form updates
+}

@@ -114,6 +114,7 @@ class Decomposition {
   };
   static Range split(int n, int parts, int part);
   int neighbour(int dx, int dy) const;
+  void reduce(std::span<double> v, MPI_Op op) const;  // MPI_Allreduce in place, timed
 
   MPI_Comm comm_;
   int rank_ = 0, size_ = 1, px_ = 1, py_ = 1, cx_ = 0, cy_ = 0, halo_ = 0;

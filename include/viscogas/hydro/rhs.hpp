@@ -53,6 +53,16 @@ class RightHandSide {
   void evaluate(double tau, const double* y, double* dy, Which which = Which::kAll,
                 double* dt_fe = nullptr);
   long evaluations() const { return evaluations_; }
+  // The forward-Euler bound of the last evaluation with dt_fe, split: the advective, sound
+  // and source rates alone (hyperbolic) and the diffusivities alone (diffusive), for a
+  // stepper that takes the two with different methods (ssp_rk3_rkl2).
+  struct StepBounds {
+    double hyperbolic = 0.0, diffusive = 0.0;
+  };
+  StepBounds last_step_bounds() const { return last_bounds_; }
+  // The shared derived fields of state y at tau (those `needs` asks for), serial only: for a
+  // preconditioner that freezes a coefficient (arkode_imex's PFMG: kappa^).
+  const Derived& derived_at(double tau, const double* y, unsigned needs);
   // The fields of y on block(): y's own arrays when serial; with a decomposition, copied into
   // `scratch` and their halos filled from the neighbouring ranks (a collective call).
   Fields block_fields(const double* y, std::vector<double>& scratch) const;
@@ -92,6 +102,7 @@ class RightHandSide {
   std::vector<double> padded_, padded_dy_;  // with a decomposition: y and dy on the block
   long evaluations_ = 0;
   bool reproducible_ = false;
+  mutable StepBounds last_bounds_;
 };
 
 }  // namespace viscogas::hydro

@@ -14,6 +14,10 @@
 //               check order 4. Constant step: 0.8 of the stable step when (re)started, kept
 //               while it stays within [0.5, 1] of the stable step; started, and restarted
 //               when it leaves that band, with ssp_rk54 steps.
+//   ssp_rk3_rkl2  the diffusive effects (viscosity, heat_conduction, density_heat_flux) by
+//               Runge-Kutta-Legendre super-time-stepping (RKL2, Meyer, Balsara & Aslam,
+//               J. Comput. Phys. 257, 594 (2014)), the rest by ssp_rk3, Strang-split; the step
+//               is cfl x the forward-Euler bound without diffusion (time_steppers.cpp).
 //   arkode_erk  SUNDIALS ARKODE ERKStep, adaptive with rtol/atol; `order` picks ARKODE's
 //               default table of that order (4: Zonneveld 5(3)4).
 //   arkode_imex SUNDIALS ARKODE ARKStep, additive Runge-Kutta (IMEX), adaptive with
@@ -44,6 +48,9 @@ struct StepperOptions {
   double cfl = 0.8;
   double rtol = 1e-6, atol = 1e-9;  // arkode_erk, arkode_imex
   int order = 4;                    // arkode_erk (2-5), arkode_imex (3-5): method order
+  // arkode_imex's Newton solves: "klu" (sparse direct) or "gmres_pfmg" (matrix-free GMRES,
+  // preconditioned by hypre's PFMG multigrid on the heat conduction operator).
+  std::string implicit_solver = "klu";
 };
 
 // One method-specific counter: a count since the start (summed over the parts of a resumed
