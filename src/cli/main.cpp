@@ -174,6 +174,13 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("version")) {
       fmt::print("viscogas {}\n", viscogas::app::version());
     } else if (app.got_subcommand("bench")) {
+      if (viscogas::app::MpiSession::size() > 1) {
+        fmt::print(stderr,
+                   "error: viscogas bench runs on one rank (this is a run on {}); "
+                   "tools/bench_mpi.py measures the hydro on several\n",
+                   viscogas::app::MpiSession::size());
+        return 2;
+      }
       if (bench_what == "hydro" &&
           (bench_repeat != 0 || !bench_checkpoint.empty() || !bench_sizes.empty())) {
         fmt::print(stderr,

@@ -128,6 +128,9 @@ small=(--set hydro.nx=4 --set hydro.ny=4 --set hydro.initial.kind=uniform)
 refused 2 "cannot be split over 2 ranks" run hd-quick "${small[@]}"
 refused 3 "does not match the 3 ranks" run prl2004-hd --process-grid 2x1
 refused 2 "cannot be split into 1 x 2 blocks" run hd-quick "${small[@]}" --set hydro.nx=64 --process-grid 1x2
+out=$(mpi 2 bench hydro --quick 2>&1)
+[ $? -eq 2 ] && [ "$(grep -c "viscogas bench runs on one rank" <<< "$out")" -eq 1 ] ||
+  { echo "FAIL: bench under mpirun: $out" | head -5; fail=1; }
 out=$("$bin" run prl2004-hd --process-grid 2x1 --out "$tmp/refused" 2>&1)
 [ $? -eq 2 ] && grep -q "this run has one" <<< "$out" || { echo "FAIL: --process-grid without mpirun: $out"; fail=1; }
 
