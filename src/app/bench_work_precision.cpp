@@ -5,6 +5,8 @@
 // density mode of amplitude 0.99 (nu from 0.01 to 1.99: the dilute half is where
 // diffusion is fastest), to tau = 50, on 32^2 and 64^2 cells. Smooth and deterministic,
 // so that errors against a reference mean something (the clustering run is chaotic).
+// Methods: the fixed-step ones, ssp_rk3_rkl2 at three cfl, arkode_erk, arkode_imex with heat
+// conduction implicit (KLU; GMRES + PFMG) and with all three diffusive effects (KLU).
 // Reference: arkode_erk at rtol 1e-11 on the same grid: what is measured is the time
 // integration error only. Error: max over nu, p, Theta of the RMS difference over cells
 // relative to the RMS of the reference field; "final" at tau = 50, "trajectory" the largest
@@ -33,8 +35,11 @@ struct Trajectory {
   std::string failure;
 };
 
-Trajectory integrate(const cases::CaseDocument& c, const hydro::StepperOptions& o) {
+// arkode_imex with `implicit` (hydro.implicit) as its implicit part.
+Trajectory integrate(const cases::CaseDocument& c, const hydro::StepperOptions& o,
+                     const std::vector<std::string>& implicit = {"heat_conduction"}) {
   HydroProblem p(c);
+  if (o.method == "arkode_imex") p.rhs->set_implicit(implicit);
   std::vector<double> y;
   hydro::set_initial_state(p.rhs->grid(), p.initial, y);
   Trajectory t;
@@ -82,15 +87,25 @@ int bench_work_precision(bool quick, int repeat) {
       "viscogas {} bench work-precision: prl2004-hd physics from a density mode (amplitude 0.99) "
       "to tau = {}; reference arkode_erk rtol 1e-11; least wall time of {} run(s)\n",
       version(), kEnd, repeat);
+  // arkode_imex: heat conduction implicit (hydro.implicit's default) with KLU and with
+  // GMRES + PFMG, and once with all three diffusive effects implicit (the effects' own split).
+  const std::vector<std::string> all_diffusive = {"viscosity", "heat_conduction",
+                                                  "density_heat_flux"};
   struct Setting {
     std::string method;
     double cfl = 0.8, rtol = 0.0;
+    std::string solver = "klu";
+    std::vector<std::string> implicit = {"heat_conduction"};
   };
   std::vector<Setting> settings = {{"ssp_rk3"}, {"ssp_rk54"}, {"tvd_ms4"}};
+  // RKL2's step is set by sound alone: its Strang splitting error needs smaller cfl.
+  for (double cfl : {0.8, 0.2, 0.05}) settings.push_back({"ssp_rk3_rkl2", cfl});
   for (double rtol : {1e-4, 1e-6, 1e-8}) settings.push_back({"arkode_erk", 0.0, rtol});
   for (double rtol : {1e-3, 1e-4, 1e-6, 1e-8}) settings.push_back({"arkode_imex", 0.0, rtol});
-  fmt::print("{:>6} {:>12} {:>10} {:>8} {:>9} {:>12} {:>12} {:>10}\n", "grid", "method", "setting",
-             "steps", "F evals", "final err", "traj err", "wall s");
+  for (double rtol : {1e-4, 1e-6}) settings.push_back({"arkode_imex", 0.0, rtol, "gmres_pfmg"});
+  settings.push_back({"arkode_imex", 0.0, 1e-6, "klu", all_diffusive});
+  fmt::print("{:>6} {:>12} {:>24} {:>8} {:>9} {:>12} {:>12} {:>10}\n", "grid", "method",
+             "setting", "steps", "F evals", "final err", "traj err", "wall s");
   for (int n : quick ? std::vector<int>{32} : std::vector<int>{32, 64}) {
     const auto c = cases::load_case(
         "prl2004-hd", {fmt::format("hydro.nx={}", n), fmt::format("hydro.ny={}", n),
@@ -110,19 +125,22 @@ int bench_work_precision(bool quick, int repeat) {
       hydro::StepperOptions o;
       o.method = s.method;
       o.cfl = s.cfl;
+      o.implicit_solver = s.solver;
       if (s.rtol > 0) {
         o.rtol = s.rtol;
         o.atol = s.rtol * 1e-3;
       }
       Trajectory best;
       for (int r = 0; r < repeat; ++r) {
-        Trajectory t = integrate(c, o);
+        Trajectory t = integrate(c, o, s.implicit);
         if (r == 0 || t.seconds < best.seconds) best = std::move(t);
       }
-      const std::string setting =
+      std::string setting =
           s.rtol > 0 ? fmt::format("rtol {:.0e}", s.rtol) : fmt::format("cfl {}", s.cfl);
+      if (s.method == "arkode_imex")
+        setting += s.implicit == all_diffusive ? " klu, 3 implicit" : " " + s.solver;
       if (!best.failure.empty()) {
-        fmt::print("{:>6} {:>12} {:>10} failed: {}\n", fmt::format("{}^2", n), s.method, setting,
+        fmt::print("{:>6} {:>12} {:>24} failed: {}\n", fmt::format("{}^2", n), s.method, setting,
                    best.failure);
         continue;
       }
@@ -130,7 +148,7 @@ int bench_work_precision(bool quick, int repeat) {
       for (int k = 0; k < kLandings; ++k)
         traj = std::max(traj, field_error(best.states[k], ref.states[k], cells));
       const double final_err = field_error(best.states.back(), ref.states.back(), cells);
-      fmt::print("{:>6} {:>12} {:>10} {:>8} {:>9} {:>12.2e} {:>12.2e} {:>10.3f}\n",
+      fmt::print("{:>6} {:>12} {:>24} {:>8} {:>9} {:>12.2e} {:>12.2e} {:>10.3f}\n",
                  fmt::format("{}^2", n), s.method, setting, best.steps, best.evaluations, final_err,
                  traj, best.seconds);
       std::fflush(stdout);  // a row as soon as it is measured
