@@ -104,7 +104,7 @@ int bench_work_precision(bool quick, int repeat) {
   for (double rtol : {1e-3, 1e-4, 1e-6, 1e-8}) settings.push_back({"arkode_imex", 0.0, rtol});
   for (double rtol : {1e-4, 1e-6}) settings.push_back({"arkode_imex", 0.0, rtol, "gmres_pfmg"});
   settings.push_back({"arkode_imex", 0.0, 1e-6, "klu", all_diffusive});
-  fmt::print("{:>6} {:>12} {:>24} {:>8} {:>9} {:>12} {:>12} {:>10}\n", "grid", "method",
+  fmt::print("{:>6} {:>16} {:>10} {:>8} {:>9} {:>12} {:>12} {:>10}\n", "grid", "method",
              "setting", "steps", "F evals", "final err", "traj err", "wall s");
   for (int n : quick ? std::vector<int>{32} : std::vector<int>{32, 64}) {
     const auto c = cases::load_case(
@@ -135,12 +135,16 @@ int bench_work_precision(bool quick, int repeat) {
         Trajectory t = integrate(c, o, s.implicit);
         if (r == 0 || t.seconds < best.seconds) best = std::move(t);
       }
-      std::string setting =
+      const std::string setting =
           s.rtol > 0 ? fmt::format("rtol {:.0e}", s.rtol) : fmt::format("cfl {}", s.cfl);
-      if (s.method == "arkode_imex")
-        setting += s.implicit == all_diffusive ? " klu, 3 implicit" : " " + s.solver;
+      // arkode_imex: heat conduction implicit, KLU; the variants named apart (one curve each
+      // in tools/plot_work_precision.py).
+      const std::string method = s.method != "arkode_imex" ? s.method
+                                 : s.implicit == all_diffusive ? "imex_3_implicit"
+                                 : s.solver == "gmres_pfmg"    ? "imex_gmres_pfmg"
+                                                               : "arkode_imex";
       if (!best.failure.empty()) {
-        fmt::print("{:>6} {:>12} {:>24} failed: {}\n", fmt::format("{}^2", n), s.method, setting,
+        fmt::print("{:>6} {:>16} {:>10} failed: {}\n", fmt::format("{}^2", n), method, setting,
                    best.failure);
         continue;
       }
@@ -148,15 +152,17 @@ int bench_work_precision(bool quick, int repeat) {
       for (int k = 0; k < kLandings; ++k)
         traj = std::max(traj, field_error(best.states[k], ref.states[k], cells));
       const double final_err = field_error(best.states.back(), ref.states.back(), cells);
-      fmt::print("{:>6} {:>12} {:>24} {:>8} {:>9} {:>12.2e} {:>12.2e} {:>10.3f}\n",
-                 fmt::format("{}^2", n), s.method, setting, best.steps, best.evaluations, final_err,
+      fmt::print("{:>6} {:>16} {:>10} {:>8} {:>9} {:>12.2e} {:>12.2e} {:>10.3f}\n",
+                 fmt::format("{}^2", n), method, setting, best.steps, best.evaluations, final_err,
                  traj, best.seconds);
       std::fflush(stdout);  // a row as soon as it is measured
     }
   }
   fmt::print(
       "(F evals: every evaluation of the right-hand side or of one part of it, including the "
-      "Jacobian's finite differences; errors are of the time integration only)\n");
+      "Jacobian's finite differences; errors are of the time integration only; arkode_imex: "
+      "heat conduction implicit, KLU; imex_gmres_pfmg: the same by GMRES + PFMG; "
+      "imex_3_implicit: viscosity, heat conduction and density_heat_flux implicit, KLU)\n");
   return 0;
 }
 

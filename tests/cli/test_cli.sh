@@ -161,9 +161,11 @@ also "to extend the run, change only md.end.value, md.checkpoint_interval, outpu
 expect 2 "options of bench md" -- "$bin" bench hydro --repeat 2
 expect 0 "arkode_imex rtol 1e-08" -- "$bin" bench work-precision --quick
 also "ssp_rk3    cfl 0.8"
+also "imex_gmres_pfmg rtol 1e-06"
+also "ssp_rk3_rkl2   cfl 0.05"
 if grep -q "failed" "$tmp/out"; then echo "FAIL: a work-precision run failed"; cat "$tmp/out"; fail=1; fi
 cp "$tmp/out" "$tmp/wp.txt"
-expect 0 "wrote $tmp/wp.png (10 runs, grids 32^2)" -- /usr/bin/python3 "$(dirname "$0")/../../tools/plot_work_precision.py" "$tmp/wp.txt" "$tmp/wp.png"
+expect 0 "wrote $tmp/wp.png (16 runs, grids 32^2)" -- /usr/bin/python3 "$(dirname "$0")/../../tools/plot_work_precision.py" "$tmp/wp.txt" "$tmp/wp.png"
 [ -s "$tmp/wp.png" ] || { echo "FAIL: plot_work_precision.py wrote no PNG"; fail=1; }
 # The plot scripts draw the runs of their module, and name the right script for another's.
 tools="$(dirname "$0")/../../tools"
