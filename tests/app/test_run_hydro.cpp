@@ -71,9 +71,10 @@ TEST_CASE("prl2004-hd with tvd_ms4: the same, with the four-step SSP multistep m
   check_paper_run("tvd_ms4");
 }
 
-TEST_CASE("prl2004-hd with arkode_imex: the same, with the diffusive terms implicit", "[.][long]") {
-  // At rtol 1e-3 it fails from thermal_modes at C = 594 (ARK_UNREC_RHSFUNC_ERR: a stage with
-  // a non-positive state); at 1e-4 it completes, in 635 s (docs/hydro.md).
+TEST_CASE("prl2004-hd with arkode_imex: the same, with hydro.implicit's default", "[.][long]") {
+  // With all three diffusive effects implicit: at rtol 1e-3 it failed from thermal_modes at
+  // C = 594 (ARK_UNREC_RHSFUNC_ERR: a stage with a non-positive state); at 1e-4 it completed,
+  // in 635 s (docs/hydro.md). The default is now heat conduction alone.
   check_paper_run("arkode_imex", {"hydro.rtol=1e-4", "hydro.atol=1e-6"});
 }
 
@@ -138,4 +139,38 @@ TEST_CASE("prl2004-hd with arkode_imex: runs end to end and reports its Newton a
   CHECK(i["jacobian_colours"].get<long>() > 0);
   CHECK(i["lu_nonzeros"].get<long>() >= i["jacobian_nonzeros"].get<long>());
   fs::remove_all(out);
+}
+
+TEST_CASE("arkode_imex: GMRES + PFMG and KLU follow one trajectory over 300 collisions of prl2004-hd",
+          "[stability]") {
+  // The clustering run from thermal_modes to C = 300 (clusters form near C = 143): the two
+  // Newton solvers differ by the Newton and Krylov tolerances only, so the milestones and the
+  // final state agree to well within what a different rtol would change (measured: E/E_HCS
+  // 6.9117 and 6.9113, clusters at C = 143.35 and 143.50; rtol 1e-7 instead moves them by
+  // more). ~18 s.
+  nlohmann::json j[2];
+  int m = 0;
+  for (const std::string solver : {"klu", "gmres_pfmg"}) {
+    const fs::path out = fs::temp_directory_path() / ("viscogas-test-imex-solver-" + solver);
+    fs::remove_all(out);
+    const auto c = cases::load_case(
+        "prl2004-hd", {"hydro.integrator=\"arkode_imex\"", "hydro.implicit_solver=\"" + solver + "\"",
+                       "hydro.end.value=300.0", "output.snapshots=[]"});
+    app::run_case(c, {out, false, true, "test"});
+    std::ifstream in(out / "summary.json");
+    j[m++] = nlohmann::json::parse(in);
+    fs::remove_all(out);
+  }
+  for (const auto& r : j) {
+    REQUIRE(r["status"] == "completed");
+    CHECK(std::abs(r["conservation"]["mass_relative_drift"].get<double>()) < 1e-12);
+  }
+  const double e0 = j[0]["final"]["E_over_E_HCS"], e1 = j[1]["final"]["E_over_E_HCS"];
+  const double c0 = j[0]["milestones_collisions"]["clusters_form"];
+  const double c1 = j[1]["milestones_collisions"]["clusters_form"];
+  INFO("E/E_HCS " << e0 << " and " << e1 << "; clusters form at C = " << c0 << " and " << c1);
+  CHECK(std::abs(e1 - e0) < 1e-3 * e0);
+  CHECK(std::abs(c1 - c0) < 1.0);
+  CHECK(j[1]["integrator"]["linear_iterations"].get<long>() <=
+        2 * j[1]["integrator"]["newton_iterations"].get<long>());
 }
