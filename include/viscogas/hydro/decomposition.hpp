@@ -1,6 +1,6 @@
 #pragma once
 // MPI domain decomposition of the periodic hydro grid (docs/hydro.md, "Running on many
-// cores"). The global nx x ny grid is split into a px x py process grid of rectangular
+// ranks"). The global nx x ny grid is split into a px x py process grid of rectangular
 // blocks; rank r = cy px + cx owns the cells i in [i0, i0 + ni), j in [j0, j0 + nj), blocks
 // as even as the sizes allow (they differ by one cell at most).
 //
