@@ -319,3 +319,45 @@ TEST_CASE("ssp_rk3_rkl2: a temperature mode decays as ssp_rk3 has it, in far few
   CHECK(evaluations[1] < evaluations[0]);
   CHECK(mass_drift < 1e-13);  // every RKL2 stage is a combination of flux-form updates
 }
+
+TEST_CASE("ssp_rk3_rkl2 converges at second order on heat conduction alone", "[validation]") {
+  // Only heat_conduction: nothing bounds the hyperbolic step, so each call of step() takes
+  // the step it is given, of 2 RKL2 half-steps with the stages stability asks for. A
+  // temperature mode (amplitude 0.1: kappa^ = sqrt(Theta) makes it nonlinear) to tau = 40
+  // in 16, 32, 64 steps, against 1024 steps: RKL2 is second order, so each halving of the
+  // step divides the error by ~4 (measured 4.04 and 4.03; at 2-8 steps, 3.8 and 3.3, before
+  // the asymptotic range).
+  hydro::TransportParams tp;
+  tp.eos = hydro::Eos::kIdeal;
+  tp.local_g2 = false;
+  const double lx = 2.0 * std::numbers::pi / 0.05;
+  auto solve = [&](int steps) {
+    Setup s(32, 4, lx, {"heat_conduction"}, "viscoelastic", tp);
+    hydro::InitialCondition ic;
+    ic.kind = "temperature_mode";
+    ic.amplitude = 0.1;
+    auto y = s.initial(ic);
+    hydro::StepperOptions o;
+    o.method = "ssp_rk3_rkl2";
+    auto st = hydro::make_time_stepper(o, y.size());
+    const double dt = 40.0 / steps;
+    double tau = 0.0;
+    for (int k = 0; k < steps; ++k) tau += st->step(*s.rhs, tau, y, dt);
+    CHECK(std::abs(tau - 40.0) < 1e-12);
+    return y;
+  };
+  const auto ref = solve(1024);
+  double err[3];
+  int q = 0;
+  for (int steps : {16, 32, 64}) {
+    const auto y = solve(steps);
+    double e = 0.0;  // over Theta (the clock, split from it, has its own splitting error)
+    const std::size_t n = (y.size() - 1) / 4;
+    for (std::size_t i = 3 * n; i < 4 * n; ++i) e = std::max(e, std::abs(y[i] - ref[i]));
+    err[q++] = e;
+  }
+  INFO("max errors at 16, 32, 64 steps: " << err[0] << ", " << err[1] << ", " << err[2]);
+  CHECK(err[0] / err[1] > 3.6);  // order 2: 4; order 1 would give 2
+  CHECK(err[1] / err[2] > 3.6);
+  CHECK(err[2] < 1e-7);
+}
