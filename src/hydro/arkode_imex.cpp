@@ -227,40 +227,38 @@ class ArkodeImex final : public TimeStepper {
     ARKStepGetNumNonlinSolvIters(mem_, &newton);
     ARKStepGetNumNonlinSolvConvFails(mem_, &conv_fails);
     ARKStepGetNumConstrFails(mem_, &constraint);
-    if (jacobian_) ARKStepGetNumJacEvals(mem_, &jac);
+    std::vector<StepperCounter> c = {{"explicit_evaluations", nfe},
+                                     {"implicit_evaluations", nfi},
+                                     {"newton_iterations", newton},
+                                     {"newton_convergence_failures", conv_fails},
+                                     {"constraint_failures", constraint}};
     if (jacobian_ || pfmg_) ARKStepGetNumLinSolvSetups(mem_, &setups);
-    if (pfmg_) {
+    if (pfmg_) {  // the Krylov path
       long lin = 0, lin_fails = 0, psets = 0, psolves = 0, jtv = 0;
       ARKStepGetNumLinIters(mem_, &lin);
       ARKStepGetNumLinConvFails(mem_, &lin_fails);
       ARKStepGetNumPrecEvals(mem_, &psets);
       ARKStepGetNumPrecSolves(mem_, &psolves);
       ARKStepGetNumJtimesEvals(mem_, &jtv);
-      return {{"explicit_evaluations", nfe},
-              {"implicit_evaluations", nfi},
-              {"newton_iterations", newton},
-              {"newton_convergence_failures", conv_fails},
-              {"constraint_failures", constraint},
-              {"linear_solver_setups", setups},
-              {"linear_iterations", lin},
-              {"linear_convergence_failures", lin_fails},
-              {"preconditioner_coefficient_updates", psets},
-              {"preconditioner_setups", pfmg_->setups()},
-              {"preconditioner_solves", psolves},
-              {"jacobian_times_vector", jtv},
-              {"preconditioner_setup_us", static_cast<long>(1e6 * setup_seconds_)},
-              {"preconditioner_solve_us", static_cast<long>(1e6 * solve_seconds_)}};
+      c.insert(c.end(), {{"linear_solver_setups", setups},
+                         {"linear_iterations", lin},
+                         {"linear_convergence_failures", lin_fails},
+                         {"preconditioner_coefficient_updates", psets},
+                         {"preconditioner_setups", pfmg_->setups()},
+                         {"preconditioner_solves", psolves},
+                         {"jacobian_times_vector", jtv},
+                         {"preconditioner_setup_us", static_cast<long>(1e6 * setup_seconds_)},
+                         {"preconditioner_solve_us", static_cast<long>(1e6 * solve_seconds_)}});
+      return c;
     }
-    return {{"explicit_evaluations", nfe},
-            {"implicit_evaluations", nfi},
-            {"newton_iterations", newton},
-            {"newton_convergence_failures", conv_fails},
-            {"constraint_failures", constraint},
-            {"jacobian_evaluations", jac},
-            {"jacobian_colours", jacobian_ ? jacobian_->colours() : 0, false},
-            {"jacobian_nonzeros", jacobian_ ? static_cast<long>(jacobian_->nonzeros()) : 0, false},
-            {"linear_solver_setups", setups},
-            {"lu_nonzeros", lu_nonzeros(), false}};
+    if (jacobian_) ARKStepGetNumJacEvals(mem_, &jac);
+    c.insert(c.end(),
+             {{"jacobian_evaluations", jac},
+              {"jacobian_colours", jacobian_ ? jacobian_->colours() : 0, false},
+              {"jacobian_nonzeros", jacobian_ ? static_cast<long>(jacobian_->nonzeros()) : 0, false},
+              {"linear_solver_setups", setups},
+              {"lu_nonzeros", lu_nonzeros(), false}});
+    return c;
   }
 
  private:

@@ -122,7 +122,7 @@ void Decomposition::from_block(const double* padded, double* compact) const {
 }
 
 void Decomposition::exchange(std::span<double* const> fields) const {
-  if (size_ == 1 && hx_ == 0 && hy_ == 0) return;
+  if (hx_ == 0 && hy_ == 0) return;  // no split direction: nothing to exchange
   Timed t(comm_seconds_);
   const int h = halo_, nxb = block_.nx;
   const auto nf = static_cast<int>(fields.size());

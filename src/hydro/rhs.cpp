@@ -191,42 +191,37 @@ void RightHandSide::evaluate(double tau, const double* y, double* dy, Which whic
 }
 
 double RightHandSide::clock_rate(const Context& c, const Fields& f) const {
-  // Plain sums, serial and not reproducible_sums(): the cheapest.
-  if (!reproducible_) {
-    double mass = 0.0, heat = 0.0;
+  if (reproducible_) {
+    // Mass and heat in fixed point (decomposition.hpp), the same bits whatever the number of
+    // ranks. First the bounds: max nu, max nu Theta, and -min of both with a sum that is not
+    // finite if a value is not (one branch-free pass).
+    double top_mass = 0.0, top_heat = 0.0, negative = -INFINITY, all = 0.0;
     for_owned(c, [&](std::size_t k) {
-      mass += f.nu[k];
-      heat += f.nu[k] * f.theta[k];
+      const double heat = f.nu[k] * f.theta[k];
+      top_mass = std::max(top_mass, f.nu[k]);
+      top_heat = std::max(top_heat, heat);
+      negative = std::max(negative, -std::min(f.nu[k], heat));
+      all += heat;
     });
-    return 0.5 * std::sqrt(std::max(heat / mass, 0.0));
+    double bound[4] = {top_mass, top_heat, negative, std::isfinite(all) ? 0.0 : 1.0};
+    max(bound);
+    if (bound[3] == 0.0 && bound[2] <= 0.0 && bound[0] > 0.0 && bound[1] > 0.0) {
+      const double scale_mass = fixed_point_scale(bound[0]),
+                   scale_heat = fixed_point_scale(bound[1]);
+      FixedPointSum mass = 0, heat = 0;
+      for_owned(c, [&](std::size_t k) {
+        mass += to_fixed_point(f.nu[k] * scale_mass);
+        heat += to_fixed_point(f.nu[k] * f.theta[k] * scale_heat);
+      });
+      FixedPointSum sums[2] = {mass, heat};
+      if (dec_) dec_->sum_fixed(sums);
+      return 0.5 * std::sqrt(from_fixed_point(sums[1], scale_heat) /
+                             from_fixed_point(sums[0], scale_mass));
+    }
+    // A state that a step will refuse (a negative or non-finite value): the plain sums below.
   }
-  // Mass and heat in fixed point (decomposition.hpp), the same bits whatever the number of
-  // ranks. First the bounds: max nu, max nu Theta, and -min of both with a sum that is not
-  // finite if a value is not (one branch-free pass).
-  double top_mass = 0.0, top_heat = 0.0, negative = -INFINITY, all = 0.0;
-  for_owned(c, [&](std::size_t k) {
-    const double heat = f.nu[k] * f.theta[k];
-    top_mass = std::max(top_mass, f.nu[k]);
-    top_heat = std::max(top_heat, heat);
-    negative = std::max(negative, -std::min(f.nu[k], heat));
-    all += heat;
-  });
-  double bound[4] = {top_mass, top_heat, negative, std::isfinite(all) ? 0.0 : 1.0};
-  max(bound);
-  if (bound[3] == 0.0 && bound[2] <= 0.0 && bound[0] > 0.0 && bound[1] > 0.0) {
-    const double scale_mass = fixed_point_scale(bound[0]), scale_heat = fixed_point_scale(bound[1]);
-    FixedPointSum mass = 0, heat = 0;
-    for_owned(c, [&](std::size_t k) {
-      mass += to_fixed_point(f.nu[k] * scale_mass);
-      heat += to_fixed_point(f.nu[k] * f.theta[k] * scale_heat);
-    });
-    FixedPointSum sums[2] = {mass, heat};
-    if (dec_) dec_->sum_fixed(sums);
-    return 0.5 *
-           std::sqrt(from_fixed_point(sums[1], scale_heat) / from_fixed_point(sums[0], scale_mass));
-  }
-  // A state that a step will refuse (a negative or non-finite value): plain sums.
-  double sums[2] = {0.0, 0.0};
+  // Plain sums: serial runs that do not ask for reproducible_sums() (the cheapest).
+  double sums[2] = {0.0, 0.0};  // mass, heat
   for_owned(c, [&](std::size_t k) {
     sums[0] += f.nu[k];
     sums[1] += f.nu[k] * f.theta[k];

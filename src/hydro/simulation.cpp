@@ -218,21 +218,14 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
       }
       tau += stepper.step(rhs, tau, y, tau_end - tau);
       ++step;
-      // Every step: finite and positive, then the diagnostics (the milestones follow every
-      // step; ~3% of a step's time at 50^2); recorded rows every series_every steps.
-      bool finite = true, positive = true;
-      for (std::size_t k = 0; k < L.n; ++k) {
-        const double nu = y[L.nu() + k], th = y[L.theta() + k];
-        finite = finite && std::isfinite(nu) && std::isfinite(th) && std::isfinite(y[L.px() + k]) &&
-                 std::isfinite(y[L.py() + k]);
-        positive = positive && nu > 0.0 && th > 0.0;
-      }
-      double sound[2] = {finite ? 1.0 : 0.0, positive ? 1.0 : 0.0};
-      rhs.min(sound);
-      finite = sound[0] != 0.0, positive = sound[1] != 0.0;
+      // Every step: finite and positive (first_bad_value, on every rank's cells), then the
+      // diagnostics (the milestones follow every step; ~3% of a step's time at 50^2);
+      // recorded rows every series_every steps.
+      double sound = first_bad_value(L, y.data()) ? 0.0 : 1.0;
+      rhs.min({&sound, 1});
       const double collisions = y[L.clock()];
       const bool record = step % s.series_every == 0;
-      if (!finite || !positive) {
+      if (sound == 0.0) {
         // Say what, where and when; the series and extremes end with the last finite state,
         // the previous step's (d), as the milestones already do.
         r.status = failure_report(rhs, y, tau, d);

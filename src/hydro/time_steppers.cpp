@@ -29,6 +29,17 @@ void combine(Vec& out, double a, const Vec& y, double b, const Vec& z, double cd
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = a * y[i] + b * z[i] + cdt * f[i];
 }
 
+// One Shu-Osher SSP-RK3 step of dt on the part `which` of F, from f = F(tau, y) (its first
+// stage, which the caller has evaluated); u1, u2 are scratch.
+void ssp_rk3_stages(RightHandSide& rhs, double tau, Vec& y, double dt, Vec& f, Vec& u1, Vec& u2,
+                    Which which) {
+  combine(u1, 1.0, y, 0.0, y, dt, f);
+  rhs.evaluate(tau + dt, u1.data(), f.data(), which);
+  combine(u2, 0.75, y, 0.25, u1, 0.25 * dt, f);
+  rhs.evaluate(tau + 0.5 * dt, u2.data(), f.data(), which);
+  combine(y, 1.0 / 3.0, y, 2.0 / 3.0, u2, 2.0 / 3.0 * dt, f);
+}
+
 class SspRk3 final : public TimeStepper {
  public:
   explicit SspRk3(const StepperOptions& o, std::size_t n) : cfl_(o.cfl), f_(n), u1_(n), u2_(n) {}
@@ -37,11 +48,7 @@ class SspRk3 final : public TimeStepper {
     double dt_fe = 0.0;
     rhs.evaluate(tau, y.data(), f_.data(), Which::kAll, &dt_fe);
     const double dt = std::min(max_dt, cfl_ * kRk3C * dt_fe);
-    combine(u1_, 1.0, y, 0.0, y, dt, f_);
-    rhs.evaluate(tau + dt, u1_.data(), f_.data());
-    combine(u2_, 0.75, y, 0.25, u1_, 0.25 * dt, f_);
-    rhs.evaluate(tau + 0.5 * dt, u2_.data(), f_.data());
-    combine(y, 1.0 / 3.0, y, 2.0 / 3.0, u2_, 2.0 / 3.0 * dt, f_);
+    ssp_rk3_stages(rhs, tau, y, dt, f_, u1_, u2_, Which::kAll);
     ++steps_;
     return dt;
   }
@@ -73,11 +80,7 @@ class SspRk3Rkl2 final : public TimeStepper {
     rkl2(rhs, tau, y, 0.5 * dt, s, true);
     // H(dt): ssp_rk3 on the explicit part (with the frame terms and the clock).
     rhs.evaluate(tau, y.data(), f_.data(), Which::kExplicit);
-    combine(u1_, 1.0, y, 0.0, y, dt, f_);
-    rhs.evaluate(tau + dt, u1_.data(), f_.data(), Which::kExplicit);
-    combine(u2_, 0.75, y, 0.25, u1_, 0.25 * dt, f_);
-    rhs.evaluate(tau + 0.5 * dt, u2_.data(), f_.data(), Which::kExplicit);
-    combine(y, 1.0 / 3.0, y, 2.0 / 3.0, u2_, 2.0 / 3.0 * dt, f_);
+    ssp_rk3_stages(rhs, tau, y, dt, f_, u1_, u2_, Which::kExplicit);
     rkl2(rhs, tau + 0.5 * dt, y, 0.5 * dt, s, false);
     ++steps_;
     stages_ += 2 * s;
@@ -302,7 +305,7 @@ class ArkodeErk final : public TimeStepper {
   double step(RightHandSide& rhs, double tau, Vec& y, double max_dt) override {
     rhs_ = &rhs;
     if (!y_) make_vector(rhs);
-    to_vector(y.data(), N_VGetArrayPointer(y_));
+    copy_shared(y.data(), N_VGetArrayPointer(y_));
     if (!mem_) {
       mem_ = ERKStepCreate(f, tau, y_, ctx_);
       if (!mem_) throw std::runtime_error("ERKStepCreate failed");
@@ -323,7 +326,7 @@ class ArkodeErk final : public TimeStepper {
         ERKStepEvolve(mem_, arkode_output_time(tau, max_dt), y_, &reached, ARK_ONE_STEP);
     if (flag < 0)
       throw std::runtime_error(std::string("ARKODE ERKStep: ") + ERKStepGetReturnFlagName(flag));
-    from_vector(N_VGetArrayPointer(y_), y.data());
+    copy_shared(N_VGetArrayPointer(y_), y.data());
     if (rhs.decomposition()) {  // the clock, from rank 0 to all
       double clock = clock_here_ ? y[n_ - 1] : -INFINITY;
       rhs.max({&clock, 1});
@@ -354,12 +357,10 @@ class ArkodeErk final : public TimeStepper {
     y_full_.resize(n_);
     dy_full_.resize(n_);
   }
-  // The state (n_ values: fields, clock) <-> ARKODE's vector (without the clock off rank 0).
-  void to_vector(const double* state, double* v) const {
-    std::copy(state, state + n_ - 1 + (clock_here_ ? 1 : 0), v);
-  }
-  void from_vector(const double* v, double* state) const {
-    std::copy(v, v + n_ - 1 + (clock_here_ ? 1 : 0), state);
+  // Between a state (n_ values: fields, clock) and ARKODE's vector (without the clock off
+  // rank 0), either way: the values both hold.
+  void copy_shared(const double* from, double* to) const {
+    std::copy(from, from + n_ - 1 + (clock_here_ ? 1 : 0), to);
   }
   static int f(sunrealtype t, N_Vector y, N_Vector ydot, void* ud) {
     auto* self = static_cast<ArkodeErk*>(ud);
@@ -368,9 +369,9 @@ class ArkodeErk final : public TimeStepper {
       return 0;
     }
     self->y_full_.back() = 0.0;  // the clock, unread by F
-    self->from_vector(N_VGetArrayPointer(y), self->y_full_.data());
+    self->copy_shared(N_VGetArrayPointer(y), self->y_full_.data());
     self->rhs_->evaluate(t, self->y_full_.data(), self->dy_full_.data());
-    self->to_vector(self->dy_full_.data(), N_VGetArrayPointer(ydot));
+    self->copy_shared(self->dy_full_.data(), N_VGetArrayPointer(ydot));
     return 0;
   }
   StepperOptions opts_;

@@ -24,6 +24,22 @@ inline hydro::InitialCondition noise(double per_cell, std::uint64_t seed) {
   return ic;
 }
 
+// The transport of the paper's linear analysis: P = nT, g2 held at its homogeneous value.
+inline hydro::TransportParams linear_analysis_transport() {
+  hydro::TransportParams tp;
+  tp.eos = hydro::Eos::kIdeal;
+  tp.local_g2 = false;
+  return tp;
+}
+
+// A temperature mode of the given amplitude (initial.hpp).
+inline hydro::InitialCondition temperature_mode(double amplitude) {
+  hydro::InitialCondition ic;
+  ic.kind = "temperature_mode";
+  ic.amplitude = amplitude;
+  return ic;
+}
+
 struct Setup {
   physics::Gas gas;
   std::unique_ptr<physics::CollisionModel> model;

@@ -105,9 +105,7 @@ TEST_CASE("arkode_imex: the shear mode follows the closed form of the linear the
   const double k = 0.05, lx = 2.0 * std::numbers::pi / k, amp = 1e-4;
   linear::LinearCoefficients c;
   c.delta = 0.0577 / 1.1534;  // paper case delta (gamma/C1, T0 = m = 1)
-  hydro::TransportParams tp;
-  tp.eos = hydro::Eos::kIdeal;
-  tp.local_g2 = false;
+  const hydro::TransportParams tp = linear_analysis_transport();
   double worst[2] = {0.0, 0.0};
   long steps[2] = {0, 0};
   int m = 0;
@@ -196,19 +194,15 @@ TEST_CASE("arkode_imex with GMRES and PFMG agrees with its KLU path, in 1-2 line
   // each Newton iteration): both end within the integration tolerance of each other, and the
   // Krylov path needs no more than 2 linear iterations per Newton iteration (PFMG nearly
   // inverts the operator).
-  hydro::TransportParams tp;
-  tp.eos = hydro::Eos::kIdeal;
-  tp.local_g2 = false;
+  const hydro::TransportParams tp = linear_analysis_transport();
   const double k = 0.05, lx = 2.0 * std::numbers::pi / k;
   hydro::RunResult r[2];
   int m = 0;
   for (const std::string solver : {"klu", "gmres_pfmg"}) {
     Setup s(32, 32, lx, kAllEffects, "viscoelastic", tp);
     s.rhs->set_implicit({"heat_conduction"});
-    hydro::InitialCondition ic;
-    ic.kind = "temperature_mode";
-    ic.amplitude = 1e-3;
-    r[m++] = s.run(s.initial(ic), "arkode_imex", 300.0, 0.8, {1}, 1e-7, solver);
+    r[m++] = s.run(s.initial(temperature_mode(1e-3)), "arkode_imex", 300.0, 0.8, {1}, 1e-7,
+                   solver);
   }
   REQUIRE(r[0].status == "completed");
   REQUIRE(r[1].status == "completed");

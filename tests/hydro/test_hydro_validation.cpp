@@ -11,13 +11,6 @@ using Catch::Matchers::WithinRel;
 
 namespace {
 const double kDelta = 0.0577 / 1.1534;  // paper case delta (gamma/C1, T0 = m = 1)
-
-hydro::TransportParams linear_analysis_transport() {
-  hydro::TransportParams tp;
-  tp.eos = hydro::Eos::kIdeal;  // P = nT, as in the paper's linear analysis
-  tp.local_g2 = false;          // g2 held at its homogeneous value
-  return tp;
-}
 }  // namespace
 
 TEST_CASE("hydro HCS: a uniform gas hotter than T0 follows its own modified Haff law",
@@ -289,9 +282,7 @@ TEST_CASE("ssp_rk3_rkl2: a temperature mode decays as ssp_rk3 has it, in far few
           "[validation]") {
   // k = 0.05 on 64 cells (h = 1.96): heat conduction bounds ssp_rk3's step ~8x below the
   // sound bound, which alone sets ssp_rk3_rkl2's (diffusion by RKL2 super-steps).
-  hydro::TransportParams tp;
-  tp.eos = hydro::Eos::kIdeal;
-  tp.local_g2 = false;
+  const hydro::TransportParams tp = linear_analysis_transport();
   const double k = 0.05, lx = 2.0 * std::numbers::pi / k;
   double amplitude[2] = {0, 0};
   long steps[2] = {0, 0}, evaluations[2] = {0, 0};
@@ -299,10 +290,7 @@ TEST_CASE("ssp_rk3_rkl2: a temperature mode decays as ssp_rk3 has it, in far few
   int m = 0;
   for (const std::string method : {"ssp_rk3", "ssp_rk3_rkl2"}) {
     Setup s(64, 4, lx, kAllEffects, "viscoelastic", tp);
-    hydro::InitialCondition ic;
-    ic.kind = "temperature_mode";
-    ic.amplitude = 1e-3;
-    const auto r = s.run(s.initial(ic), method, 400.0, 0.8);
+    const auto r = s.run(s.initial(temperature_mode(1e-3)), method, 400.0, 0.8);
     REQUIRE(r.status == "completed");
     amplitude[m] = r.series.back().theta_max - 1.0;
     steps[m] = r.steps;
@@ -327,16 +315,11 @@ TEST_CASE("ssp_rk3_rkl2 converges at second order on heat conduction alone", "[v
   // in 16, 32, 64 steps, against 1024 steps: RKL2 is second order, so each halving of the
   // step divides the error by ~4 (measured 4.04 and 4.03; at 2-8 steps, 3.8 and 3.3, before
   // the asymptotic range).
-  hydro::TransportParams tp;
-  tp.eos = hydro::Eos::kIdeal;
-  tp.local_g2 = false;
+  const hydro::TransportParams tp = linear_analysis_transport();
   const double lx = 2.0 * std::numbers::pi / 0.05;
   auto solve = [&](int steps) {
     Setup s(32, 4, lx, {"heat_conduction"}, "viscoelastic", tp);
-    hydro::InitialCondition ic;
-    ic.kind = "temperature_mode";
-    ic.amplitude = 0.1;
-    auto y = s.initial(ic);
+    auto y = s.initial(temperature_mode(0.1));
     hydro::StepperOptions o;
     o.method = "ssp_rk3_rkl2";
     auto st = hydro::make_time_stepper(o, y.size());
