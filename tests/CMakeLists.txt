@@ -47,6 +47,14 @@ add_test(NAME "robustness: damaged checkpoints are refused with exit 2, naming w
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_checkpoints.sh $<TARGET_FILE:viscogas>)
 set_tests_properties("robustness: damaged checkpoints are refused with exit 2, naming what is wrong"
                      PROPERTIES LABELS robustness)
+add_test(NAME "robustness: damaged checkpoints under valgrind: exit 2 within 5 s, no memcheck error"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_checkpoints.sh $<TARGET_FILE:viscogas> valgrind)
+set_tests_properties("robustness: damaged checkpoints under valgrind: exit 2 within 5 s, no memcheck error"
+                     PROPERTIES LABELS robustness COST 400)
+add_test(NAME "robustness: md and hydro runs killed before each rename and at random resume exactly or are refused"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_kill.sh $<TARGET_FILE:viscogas>)
+set_tests_properties("robustness: md and hydro runs killed before each rename and at random resume exactly or are refused"
+                     PROPERTIES LABELS robustness COST 300)
 add_test(NAME "robustness: malformed case files and bad command lines: exit 2, a message, no output"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_malformed.sh $<TARGET_FILE:viscogas>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data)
@@ -64,6 +72,12 @@ add_test(NAME "cli: tools/sonine_disks.py gives eta0 and kappa0 at order 1 and r
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sonine_disks.sh)
 set_tests_properties("cli: tools/sonine_disks.py gives eta0 and kappa0 at order 1 and rises with the order"
                      PROPERTIES LABELS cli)
+
+# The stress-* cases, reduced, explicit and IMEX: they end as expected, and stay physical.
+add_test(NAME "stress: every stress-* case ends as documented, positive, conserving, below the packing limit"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_stress.py $<TARGET_FILE:viscogas>)
+set_tests_properties("stress: every stress-* case ends as documented, positive, conserving, below the packing limit"
+                     PROPERTIES LABELS stress COST 300)
 
 # The hydro on many ranks (mpirun, oversubscribed: CI has 2 cores).
 find_program(VISCOGAS_MPIEXEC NAMES mpiexec mpirun REQUIRED)

@@ -42,10 +42,11 @@ from results_h5 import open_run, text  # noqa: E402
 
 
 def gas_keys(f):
-    """The resolved case's gas.* and collision.* keys, flattened."""
+    """The resolved case's gas.* and collision.* keys, flattened, without the closure of the
+    hydro's Enskog terms (gas.pair_correlation: the md has no such key)."""
     case = tomllib.loads(text(f.attrs["resolved_case"]))
     return {f"{section}.{k}": v for section in ("gas", "collision")
-            for k, v in case.get(section, {}).items()}
+            for k, v in case.get(section, {}).items() if f"{section}.{k}" != "gas.pair_correlation"}
 
 
 def log_interp(x, xs, ys):

@@ -274,6 +274,7 @@ HydroProblem::HydroProblem(const cases::CaseDocument& c, ProcessGrid ranks) {
   for (auto m : c.get_int_array("output.modes"))
     settings.mode_indices.push_back(static_cast<int>(m));
   settings.max_steps = c.get_int("hydro.max_steps");
+  settings.min_step_ratio = c.get_float("hydro.min_step_ratio");
   settings.coarse_boxes = physics::coarse_boxes_per_side(
       box_side, c.get_float("output.coarse_grain") * gas.mean_free_path());
   settings.coarse_thermal_variance = initial.structure_factor * settings.coarse_boxes *
@@ -313,7 +314,25 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
                     c.get_float("hydro.end.value") != ext.from_end;
   }
   std::vector<double> y;  // the initial state, unless the run continues a checkpoint
-  if (!from) hydro::set_initial_state(p.rhs->grid(), p.initial, y);
+  if (!from) {
+    hydro::set_initial_state(p.rhs->grid(), p.initial, y);
+    // A state the model cannot hold, packed at or past the closure's limit in some cell, is
+    // refused before the run (the run loop's packing guard would stop it at once).
+    const std::size_t n = hydro::StateLayout(p.rhs->grid()).n;
+    const auto densest = std::max_element(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(n));
+    const double phi = *densest * p.gas.phi, limit = physics::packing_limit(p.gas.pair_correlation);
+    if (phi >= limit) {
+      const auto cell = static_cast<std::size_t>(densest - y.begin());
+      const auto nx = static_cast<std::size_t>(p.rhs->grid().nx);
+      throw cases::CaseError(
+          {{c.source().string(), "gas.phi",
+            fmt::format("the initial state packs cell ({}, {}) to phi = {:.4g}, at or past the "
+                        "packing limit {:.4g} of gas.pair_correlation = \"{}\": lower gas.phi "
+                        "or the initial noise (hydro.initial.noise_scale)",
+                        cell % nx, cell / nx, phi, limit,
+                        physics::pair_correlation_name(p.gas.pair_correlation))}});
+    }
+  }
   auto stepper = hydro::make_time_stepper(p.stepper, p.rhs->layout().size());
   hydro::RunHooks hooks;
   hooks.should_stop = stop_requested;
@@ -442,6 +461,13 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
                 {"density_variance", f.density_variance},
                 {"density_variance_cg", f.density_variance_cg}};
   j["extremes_over_run"] = {{"nu_min", m.nu_min}, {"nu_max", m.nu_max}, {"theta_min", m.theta_min}};
+  // The densest local packing against the closure's limit and hexagonal close packing
+  // (physics::packing_limit): the paper's Henderson g2 lets clusters pass the latter.
+  const double phi_max = m.nu_max * p.gas.phi;
+  j["packing"] = {{"pair_correlation", physics::pair_correlation_name(p.gas.pair_correlation)},
+                  {"limit", physics::packing_limit(p.gas.pair_correlation)},
+                  {"phi_max_over_run", phi_max},
+                  {"past_hexagonal_close_packing", phi_max > physics::kHexagonalClosePacking}};
   j["conservation"] = {{"mass_relative_drift", (f.mass - s.front().mass) / s.front().mass},
                        {"momentum_final", {f.momentum_x, f.momentum_y}}};
   j["milestones_collisions"] = {
@@ -526,6 +552,17 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
         h5.write(grp + "/theta", sn.fields.theta, ny, nx);
         h5.write(grp + "/wx", sn.fields.wx, ny, nx);
         h5.write(grp + "/wy", sn.fields.wy, ny, nx);
+      }
+      if (r.kept) {  // a failed run's last sound state (simulation.hpp, RunResult::kept)
+        const auto ny = static_cast<std::size_t>(g.ny), nx = static_cast<std::size_t>(g.nx);
+        h5.create_group("/failure");
+        h5.attribute("/failure", "status", r.status);
+        h5.attribute("/failure", "tau", r.kept->tau);
+        h5.attribute("/failure", "collisions", r.kept->collisions);
+        h5.write("/failure/nu", r.kept->fields.nu, ny, nx);
+        h5.write("/failure/theta", r.kept->fields.theta, ny, nx);
+        h5.write("/failure/wx", r.kept->fields.wx, ny, nx);
+        h5.write("/failure/wy", r.kept->fields.wy, ny, nx);
       }
       h5.close();
     }

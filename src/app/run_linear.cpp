@@ -25,7 +25,7 @@ void run_linear(const cases::CaseDocument& c, const RunOptions& opts, const io::
   s.coefficients.frozen = c.get_string("linear.coefficients") == "frozen";
   if (c.get_string("linear.transport.model") == "enskog") {
     // The Enskog coefficients over the paper's eta0/g2, kappa0/g2 (modes.hpp).
-    const auto e = physics::enskog_disk_transport(gas.phi);
+    const auto e = physics::enskog_disk_transport(gas.phi, gas.pair_correlation);
     s.coefficients.eta_factor = gas.g2() * e.eta;
     s.coefficients.kappa_factor = gas.g2() * e.kappa;
     s.coefficients.bulk_factor = gas.g2() * e.bulk;

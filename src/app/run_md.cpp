@@ -159,6 +159,11 @@ void write_checkpoint(const io::OutputDir& od, const std::string& case_text,
       put(o, e.heat);
       put_vec(o, r.heat_samples);
     }
+    // Likewise only with md.tc > 0.
+    if (e.tc > 0) {
+      put_vec(o, e.last_collision);
+      put(o, e.tc_elastic);
+    }
   });
 }
 
@@ -180,6 +185,14 @@ void check_md_state(const md::EngineState& e, const cases::CaseDocument& c,
   if (!(std::isfinite(e.scale) && e.scale > 0)) refuse(fmt::format("velocity scale {}", e.scale));
   if (!(std::isfinite(e.time_before) && e.time_before >= 0))
     refuse(fmt::format("time {}", e.time_before));
+  if (e.tc > 0) {
+    if (e.last_collision.size() != n)
+      refuse(fmt::format("{} last collision times (TC model) for gas.N = {}",
+                         e.last_collision.size(), n));
+    for (std::size_t k = 0; k < n; ++k)  // -inf: no collision yet
+      if (std::isnan(e.last_collision[k]) || e.last_collision[k] == INFINITY)
+        refuse(fmt::format("disk {}: last collision at t = {}", k, e.last_collision[k]));
+  }
   bool one_time = true;
   for (std::size_t k = 0; k < n; ++k) {
     const auto& d = e.disks[k];
@@ -259,6 +272,11 @@ void read_checkpoint(const std::filesystem::path& file, const cases::CaseDocumen
     get(i, e.heat);
     get_vec(i, r.heat_samples);
   }
+  if (c.get_float("md.tc") > 0) {
+    e.tc = c.get_float("md.tc");
+    get_vec(i, e.last_collision);
+    get(i, e.tc_elastic);
+  }
   if (!i) throw cases::CaseError({{file.string(), "", "truncated or corrupt checkpoint"}});
   if (r.rows.empty()) throw cases::CaseError({{file.string(), "", "checkpoint without a row"}});
   check_md_state(e, c, file.string());
@@ -275,8 +293,11 @@ nlohmann::json resume_record(const cases::CaseDocument& c,
   const Row& at = rs.rows.back();
   nlohmann::json j = {{"at_collisions", at.collisions}, {"at_time", at.time}};
   if (!extends) {
-    // Every checkpoint is taken where the run of its own case resynchronises.
-    j["exact"] = true;
+    // Every checkpoint is taken where the run of its own case resynchronises, except one that
+    // a stop request took within a chunk (RunStop::kInterrupted): at no multiple of
+    // md.series_interval.
+    const double q = at.collisions / c.get_float("md.series_interval");
+    j["exact"] = std::abs(q - std::round(q)) < 1e-9;
     return j;
   }
   const bool by_collisions = c.get_string("md.end.unit") == "collisions";
@@ -292,6 +313,31 @@ nlohmann::json resume_record(const cases::CaseDocument& c,
   j["exact"] = !at_old_end || c.get_float("md.end.value") == old_end ||
                (by_collisions && std::abs(q - std::round(q)) < 1e-9);
   return j;
+}
+
+// Inelastic collapse (Luding & McNamara 1998): a few disks collide ever faster while the
+// clock stands still. Detected over a chunk of dc collisions per particle taking physical
+// time dt: collapse if the gas collides kCollapseRate times faster than the Enskog frequency
+// omega(E) of its mean energy, or the clock did not advance at all. Measured in md-quick to
+// C = 2 000 (clusters and vortices), the ratio of the two stays within [0.43, 1.04] row by row
+// (the flow's share of E lowers it); a collapsing chain raises it without bound (md-quick at
+// constant eps = 0.1: the clock stands at t = 0.7489 from C = 2 on).
+constexpr double kCollapseRate = 1000.0;
+
+std::optional<std::string> collapse_report(const physics::Gas& gas, const Row& row, double dc,
+                                           double dt, double tc) {
+  if (!(dc > 0)) return std::nullopt;
+  const double expected = dc / gas.collision_frequency(row.energy);  // E = T per disk in 2D
+  if (dt > expected / kCollapseRate) return std::nullopt;
+  return fmt::format(
+      "failed: inelastic collapse at C = {:.6g}, t = {:.8g}: {:.4g} collisions per particle in "
+      "physical time {:.3g}, {} the Enskog rate of the gas's energy (E/E0 = {:.4g}); "
+      "{}",
+      row.collisions, row.time, dc, dt,
+      dt > 0 ? fmt::format("{:.3g} times", expected / dt) : std::string("infinitely more than"),
+      row.energy / gas.T0,
+      tc > 0 ? fmt::format("md.tc = {:g} did not prevent it (a larger md.tc does)", tc)
+             : std::string("md.tc > 0 (the TC model of Luding & McNamara) prevents it"));
 }
 
 }  // namespace
@@ -365,8 +411,10 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
           static_cast<int>(c.get_int("md.initial.mode_index")));
     engine = std::make_unique<md::Engine>(L, gas.sigma, gas.mass, *model, disks);
     if (heat_interval > 0) engine->enable_heat_moment(heat_interval);
+    if (const double tc = c.get_float("md.tc"); tc > 0) engine->enable_tc_model(tc);
   }
   auto& e = *engine;
+  e.set_stop_check(&stop_requested);  // a long chunk stops within ~0.1 s of a SIGTERM
   // Wall time: of the earlier parts (from the checkpoint) and of this one.
   const double wall_before = rs.wall_seconds;
   auto wall_this_part = [&] {
@@ -483,6 +531,7 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
     double c_next = (std::floor(c_now / interval + 1e-9) + 1) * interval;
     if (by_collisions) c_next = std::min(c_next, end);
     const auto todo = static_cast<std::uint64_t>(std::llround((c_next - c_now) * n / 2.0));
+    const double t_now = e.physical_time();
     const auto stop = e.run(std::max<std::uint64_t>(todo, 1), by_collisions ? INFINITY : end);
     if (stop == md::RunStop::kNoEvents) {
       status = "failed: no events left";
@@ -490,7 +539,17 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
     }
     e.resync();
     record();
+    if (stop == md::RunStop::kInterrupted) {  // within the chunk: the loop's check says so
+      status = "interrupted";
+      break;
+    }
     if (stop == md::RunStop::kTime) break;  // at t_end exactly
+    if (const auto collapse =
+            collapse_report(gas, rs.rows.back(), e.collisions_per_particle() - c_now,
+                            e.physical_time() - t_now, c.get_float("md.tc"))) {
+      status = *collapse;
+      break;
+    }
     if (e.collisions_per_particle() >= next_ckpt) {
       checkpoint();
       next_ckpt += ckpt_interval;
@@ -536,6 +595,8 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
                  {"cell_crossings", st.cell_crossings},
                  {"stale_predictions", st.invalid_events},
                  {"rescalings", st.rescalings}};
+  if (const double tc = c.get_float("md.tc"); tc > 0)
+    j["tc_model"] = {{"tc", tc}, {"elastic_collisions", e.tc_elastic_collisions()}};
   nlohmann::json snaps = nlohmann::json::array();
   for (const auto& sn : rs.snapshots)
     snaps.push_back({{"collisions", sn.collisions}, {"time", sn.time}});

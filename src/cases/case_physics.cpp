@@ -8,6 +8,8 @@ physics::Gas make_gas(const CaseDocument& c) {
   g.sigma = c.get_float("gas.sigma");
   g.mass = c.get_float("gas.mass");
   g.T0 = c.get_float("gas.T0");
+  if (c.has("gas.pair_correlation") && c.get_string("gas.pair_correlation") == "torquato")
+    g.pair_correlation = physics::PairCorrelation::kTorquato;
   return g;
 }
 

@@ -2,7 +2,10 @@
 // transport scale keys that hydro and linear share (add_transport_scale_keys).
 #include <fmt/format.h>
 
+#include <viscogas/cases/case.hpp>
+#include <viscogas/cases/case_physics.hpp>
 #include <viscogas/cases/schema.hpp>
+#include <viscogas/physics/gas.hpp>
 
 namespace viscogas::cases {
 
@@ -47,6 +50,15 @@ void add_common_schema(Schema& s) {
                .max = 0.9069,
                .min_exclusive = true,
                .max_exclusive = true});
+  // physics::PairCorrelation (gas.hpp): the closure of hydro's and linear's Enskog terms.
+  k.push_back({.path = "gas.pair_correlation",
+               .type = ValueType::kString,
+               .description = "contact value g2 of the pair correlation: henderson (the paper's, "
+                              "finite to phi = 1) or torquato (diverges at random close "
+                              "packing, phi = 0.82)",
+               .default_toml = "\"henderson\"",
+               .choices = {"henderson", "torquato"},
+               .when = {Condition{"module", {"hydro", "linear"}}}});
   k.push_back({.path = "gas.sigma",
                .type = ValueType::kFloat,
                .description = "disk diameter",
@@ -104,6 +116,20 @@ void add_common_schema(Schema& s) {
                .max = 1.0,
                .max_exclusive = true,
                .when = {constant}});
+
+  // A homogeneous gas at or past the closure's packing limit is no state the model holds.
+  s.cross_checks.push_back(
+      {.when = {Condition{"module", {"hydro", "linear"}}},
+       .check = [](const CaseDocument& c, std::vector<Diagnostic>& d) {
+         const auto gas = make_gas(c);
+         const double limit = physics::packing_limit(gas.pair_correlation);
+         if (gas.phi >= limit)
+           d.push_back(c.problem(
+               "gas.phi",
+               fmt::format("phi = {:g} is at or past the packing limit {:.4g} of "
+                           "gas.pair_correlation = \"{}\"",
+                           gas.phi, limit, physics::pair_correlation_name(gas.pair_correlation))));
+       }});
 
   // Output.
   k.push_back({.path = "output.hdf5",

@@ -188,6 +188,16 @@ void add_hydro_schema(Schema& s) {
                .default_toml = "100000000",
                .min = 1,
                .when = {hydro}});
+  k.push_back({.path = "hydro.min_step_ratio",
+               .type = ValueType::kFloat,
+               .description = "the run fails when a step in tau falls below this fraction of its "
+                              "first step (a stalled run: a cluster packed near the closure's "
+                              "limit; 0: never)",
+               .default_toml = "1e-5",
+               .min = 0.0,
+               .max = 1.0,
+               .max_exclusive = true,
+               .when = {hydro}});
   k.push_back({.path = "hydro.initial.kind",
                .type = ValueType::kString,
                .description = "initial state (initial.hpp)",

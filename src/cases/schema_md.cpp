@@ -42,6 +42,15 @@ void add_md_schema(Schema& s) {
        .default_toml = "0.0",
        .min = 0.0,
        .when = {md}});
+  k.push_back(
+      {.path = "md.tc",
+       .type = ValueType::kFloat,
+       .description =
+           "TC model (Luding & McNamara 1998): a collision is elastic if either disk collided "
+           "less than this physical time before (0: off; prevents inelastic collapse)",
+       .default_toml = "0.0",
+       .min = 0.0,
+       .when = {md}});
   const Condition wave{"md.initial.kind",
                        {"shear_mode", "longitudinal_mode", "temperature_mode", "heat_mode"}};
   k.push_back(

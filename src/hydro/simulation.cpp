@@ -5,6 +5,7 @@
 #include <string>
 #include <viscogas/hydro/decomposition.hpp>
 #include <viscogas/hydro/simulation.hpp>
+#include <viscogas/physics/gas.hpp>
 
 namespace viscogas::hydro {
 
@@ -46,20 +47,24 @@ std::optional<BadValue> first_bad_value(const StateLayout& L, const double* y) {
 }
 
 namespace {
+// A rank's cell k of its compact layout as the whole grid's cell number j nx + i.
+std::size_t global_cell(const RightHandSide& rhs, std::size_t k) {
+  if (!rhs.decomposition()) return k;
+  const OwnedCells o = rhs.owned_global();
+  const auto ni = static_cast<std::size_t>(o.i1 - o.i0);
+  return rhs.grid().index(o.i0 + static_cast<int>(k % ni), o.j0 + static_cast<int>(k / ni));
+}
+
 // first_bad_value over every rank's cells, cell numbers global (j nx + i): the one the serial
 // run finds, the same on every rank (a collective call with a decomposition).
 std::optional<BadValue> global_bad_value(const RightHandSide& rhs, const std::vector<double>& y) {
   const auto local = first_bad_value(rhs.layout(), y.data());
   if (!rhs.decomposition()) return local;
-  const OwnedCells o = rhs.owned_global();
-  const auto ni = static_cast<std::size_t>(o.i1 - o.i0);
   const double total = static_cast<double>(rhs.grid().cells());
   double key = INFINITY;  // field x cells + cell: the serial search order
-  if (local) {
-    const auto cell = rhs.grid().index(o.i0 + static_cast<int>(local->cell % ni),
-                                       o.j0 + static_cast<int>(local->cell / ni));
-    key = static_cast<double>(local->field_index) * total + static_cast<double>(cell);
-  }
+  if (local)
+    key = static_cast<double>(local->field_index) * total +
+          static_cast<double>(global_cell(rhs, local->cell));
   double first = key;
   rhs.min({&first, 1});
   if (std::isinf(first)) return std::nullopt;
@@ -71,27 +76,106 @@ std::optional<BadValue> global_bad_value(const RightHandSide& rhs, const std::ve
                   value, f};
 }
 
+// What a failed run's last finite state says of its packing phi_h nu_max, as the status's
+// first words: at or past the closure's limit, past hexagonal close packing, or nothing.
+std::string packing_cause(const Transport& t, double nu_max) {
+  const double phi = nu_max * t.packing_fraction();
+  char buf[240];
+  if (phi >= t.packing_limit())
+    std::snprintf(buf, sizeof buf,
+                  "local packing phi = %.4g, at or past the limit %.4g of gas.pair_correlation = "
+                  "\"%s\", then ",
+                  phi, t.packing_limit(), physics::pair_correlation_name(t.pair_correlation()));
+  else if (phi > physics::kHexagonalClosePacking)
+    std::snprintf(buf, sizeof buf,
+                  "local packing phi = %.4g, past hexagonal close packing (0.9069, which no "
+                  "packing of disks exceeds; %s), then ",
+                  phi,
+                  t.params().eos == Eos::kIdeal
+                      ? "with hydro.eos = \"ideal\" no pressure resists it"
+                      : "gas.pair_correlation = \"torquato\" resists it");
+  else
+    return "";
+  return buf;
+}
+
 // The status of a run whose step from `last` (the diagnostics of the last finite state) to
 // tau left y non-finite or non-positive: the first offending cell, field and value, when,
-// and the last finite state's extremes.
+// and the last finite state's extremes; first, what its packing says of the cause.
 std::string failure_report(const RightHandSide& rhs, const std::vector<double>& y, double tau,
                            const Diagnostics& last) {
   const auto bad = global_bad_value(rhs, y);
   if (!bad) return "failed: non-finite state (the clock)";
   const auto nx = static_cast<std::size_t>(rhs.grid().nx);
   char buf[512];
+  std::snprintf(
+      buf, sizeof buf,
+      "%s: %s = %.6g in cell (%zu, %zu) in the step from tau = %.8g, C = %.8g to tau = "
+      "%.8g; the last finite state had nu in [%.4g, %.4g], Theta in [%.4g, %.4g]",
+      std::isfinite(bad->value) ? "non-positive density or temperature" : "non-finite state",
+      bad->field, bad->value, bad->cell % nx, bad->cell / nx, last.tau, last.collisions, tau,
+      last.nu_min, last.nu_max, last.theta_min, last.theta_max);
+  return "failed: " + packing_cause(rhs.transport(), last.nu_max) + buf;
+}
+
+// The cell of the largest nu (the first such in j nx + i order), global, and its nu: a
+// collective call with a decomposition.
+std::pair<std::size_t, double> densest_cell(const RightHandSide& rhs,
+                                            const std::vector<double>& y) {
+  const auto& L = rhs.layout();
+  std::size_t at = 0;
+  for (std::size_t k = 1; k < L.n; ++k)
+    if (y[k] > y[at]) at = k;
+  const double nu = y[at];
+  if (!rhs.decomposition()) return {at, nu};
+  double top = nu;
+  rhs.max({&top, 1});
+  double key = nu == top ? static_cast<double>(global_cell(rhs, at)) : INFINITY;
+  rhs.min({&key, 1});
+  return {static_cast<std::size_t>(key), top};
+}
+
+// The status of a run whose state y at tau (diagnostics d) packs a cell at or past the
+// closure's limit: the cell, its phi, when, and the key that changes the closure.
+std::string packing_report(const RightHandSide& rhs, const std::vector<double>& y,
+                           const Diagnostics& d) {
+  const auto [cell, nu] = densest_cell(rhs, y);
+  const auto nx = static_cast<std::size_t>(rhs.grid().nx);
+  const auto& t = rhs.transport();
+  const char* hint =
+      t.params().eos == Eos::kIdeal ? " (hydro.eos = \"ideal\": no pressure resists the packing)"
+      : t.pair_correlation() == physics::PairCorrelation::kHenderson
+          ? " (where Henderson's g2 diverges; \"torquato\" makes the pressure diverge at random "
+            "close packing, 0.82)"
+          : "";
+  char buf[640];
   std::snprintf(buf, sizeof buf,
-                "failed: %s: %s = %.6g in cell (%zu, %zu) in the step from tau = %.8g, C = %.8g "
-                "to tau = %.8g; the last finite state had nu in [%.4g, %.4g], Theta in [%.4g, "
-                "%.4g]%s",
-                std::isfinite(bad->value) ? "non-positive density or temperature"
-                                          : "non-finite state",
-                bad->field, bad->value, bad->cell % nx, bad->cell / nx, last.tau, last.collisions,
-                tau, last.nu_min, last.nu_max, last.theta_min, last.theta_max,
-                last.nu_max * rhs.transport().packing_fraction() > 0.9069
-                    ? " (local packing above close packing, 0.9069: outside the model's range)"
-                    : "");
+                "failed: local packing past the model's limit: phi = %.6g (nu = %.6g) in cell "
+                "(%zu, %zu) at tau = %.8g, C = %.8g, at or past %.4g, the limit of "
+                "gas.pair_correlation = \"%s\"%s; nu in [%.4g, %.4g], Theta in [%.4g, %.4g]",
+                nu * t.packing_fraction(), nu, cell % nx, cell / nx, d.tau, d.collisions,
+                t.packing_limit(), physics::pair_correlation_name(t.pair_correlation()), hint,
+                d.nu_min, d.nu_max, d.theta_min, d.theta_max);
   return buf;
+}
+
+// The status of a run whose step fell below min_step_ratio x its first one: when, the step,
+// the densest cell and the coldest temperature (what sets the explicit step there).
+std::string stall_report(const RightHandSide& rhs, const std::vector<double>& y,
+                         const Diagnostics& d, double dtau, double first, double ratio) {
+  const auto [cell, nu] = densest_cell(rhs, y);
+  const auto nx = static_cast<std::size_t>(rhs.grid().nx);
+  const auto& t = rhs.transport();
+  char buf[640];
+  std::snprintf(buf, sizeof buf,
+                "the time step collapsed: dtau = %.3g at tau = %.8g, C = %.8g, below "
+                "hydro.min_step_ratio = %.3g times the first step (%.3g); the densest cell "
+                "(%zu, %zu) has phi = %.6g (the limit of gas.pair_correlation = \"%s\" is %.4g), "
+                "nu in [%.4g, %.4g], Theta in [%.4g, %.4g]",
+                dtau, d.tau, d.collisions, ratio, first, cell % nx, cell / nx,
+                nu * t.packing_fraction(), physics::pair_correlation_name(t.pair_correlation()),
+                t.packing_limit(), d.nu_min, d.nu_max, d.theta_min, d.theta_max);
+  return "failed: " + packing_cause(t, d.nu_max) + buf;
 }
 
 // A stepper's history (time_steppers.hpp: two numbers, then whole states) between a rank's
@@ -200,6 +284,17 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
   }
   if (root && hooks.progress_start) hooks.progress_start(progress_of(d));
   bool failed = false;  // by a non-finite or non-positive state: y is not the series' end
+  // The state before each step (d's), kept for a failed run's report; ~0.3% of a step's
+  // time at 50^2 (docs/hydro.md, "Failures").
+  std::vector<double> y_before;
+  auto keep = [&](const std::vector<double>& state, const Diagnostics& at) {
+    CentredFields c = centred_fields(rhs, state);
+    if (dec)
+      for (auto* f : {&c.nu, &c.theta, &c.wx, &c.wy}) *f = dec->gather(f->data());
+    r.kept = Snapshot{at.tau, at.collisions, std::move(c)};
+  };
+  const double nu_limit = rhs.transport().packing_limit() / rhs.transport().packing_fraction();
+  double first_step = NAN;  // in tau, of this part of the run
   try {
     while (progress_of(d) < 1.0 - 1e-14) {
       // One decision for all ranks: a stop asked of any of them, rank 0's checkpoint schedule.
@@ -216,8 +311,11 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
         r.status = "failed: step limit reached";
         break;
       }
-      tau += stepper.step(rhs, tau, y, tau_end - tau);
+      y_before = y;
+      const double dtau = stepper.step(rhs, tau, y, tau_end - tau);
+      tau += dtau;
       ++step;
+      if (std::isnan(first_step)) first_step = dtau;
       // Every step: finite and positive (first_bad_value, on every rank's cells), then the
       // diagnostics (the milestones follow every step; ~3% of a step's time at 50^2);
       // recorded rows every series_every steps.
@@ -231,10 +329,26 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
         r.status = failure_report(rhs, y, tau, d);
         if (r.series.back().tau != d.tau) r.series.push_back(d);
         failed = true;
+        y = std::move(y_before);
+        keep(y, d);
         break;
       }
       d = diagnose(rhs, tau, y, s.mode_indices, coarse);
       r.milestones.update(d);
+      if (d.nu_max >= nu_limit) {  // the packing guard: the state is finite, and kept
+        r.status = packing_report(rhs, y, d);
+        r.series.push_back(d);
+        keep(y, d);
+        failed = true;
+        break;
+      }
+      if (dtau < s.min_step_ratio * first_step && tau != tau_end) {  // stalled
+        r.status = stall_report(rhs, y, d, dtau, first_step, s.min_step_ratio);
+        r.series.push_back(d);
+        keep(y, d);
+        failed = true;
+        break;
+      }
       const bool done = progress_of(d) >= 1.0 - 1e-14;
       const bool report = root && hooks.progress && hooks.progress_due && hooks.progress_due();
       if (record || done) r.series.push_back(d);
@@ -243,6 +357,14 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
     }
   } catch (const std::exception& e) {
     r.status = std::string("failed: ") + e.what();
+    // A stepper that threw (ARKODE) leaves y undefined: keep the state before the step. With a
+    // decomposition the gather could wait on a rank that did not throw; y stays as it is.
+    if (!dec && y_before.size() == y.size()) {
+      y = std::move(y_before);
+      keep(y, d);
+      if (r.series.back().tau != d.tau) r.series.push_back(d);
+      failed = true;
+    }
   }
   // A completed run hands out its last checkpoint too: from it, it can be extended.
   if (r.status == "completed" && hooks.checkpoint) checkpoint();

@@ -20,7 +20,7 @@ double Transport::typical_restitution(double delta_prime_local) const {
 }
 
 double Transport::g_hat(double nu) const {
-  return p_.local_g2 ? physics::contact_value_g2(gas_.phi * nu) / g2h_ : 1.0;
+  return p_.local_g2 ? physics::contact_value_g2(gas_.phi * nu, gas_.pair_correlation) / g2h_ : 1.0;
 }
 
 DensityFactors Transport::density_factors(double nu) const {
@@ -29,25 +29,26 @@ DensityFactors Transport::density_factors(double nu) const {
     return {f, f, 0.0};
   }
   // Gas's coefficients (physics::enskog_disk_transport) over eta0/g2h: times g2h.
-  const auto e = physics::enskog_disk_transport(p_.local_g2 ? gas_.phi * nu : gas_.phi);
+  const auto e =
+      physics::enskog_disk_transport(p_.local_g2 ? gas_.phi * nu : gas_.phi, gas_.pair_correlation);
   return {g2h_ * e.eta, g2h_ * e.kappa, g2h_ * e.bulk};
 }
 
 double Transport::compressibility(double nu, double eps_t) const {
   if (p_.eos == Eos::kIdeal) return 1.0;
-  const double g2 = p_.local_g2 ? physics::contact_value_g2(gas_.phi * nu) : g2h_;
+  const double g2 =
+      p_.local_g2 ? physics::contact_value_g2(gas_.phi * nu, gas_.pair_correlation) : g2h_;
   return 1.0 + (1.0 + eps_t) * gas_.phi * nu * g2;
 }
 
 double Transport::sound_speed2(double nu, double theta, double eps) const {
   if (p_.eos == Eos::kIdeal) return theta;  // (Theta/2)(1 + 0 + 1)
   // Z = 1 + (1 + eps) phi nu g2(phi nu); dZ/dnu = (1 + eps) phi [g2 + phi nu g2'(phi nu)],
-  // g2'(x) = [2 (1 - 7x/16) - (7/16)(1 - x)] / (1 - x)^3 (g2 held: g2' = 0).
+  // g2' = d g2 / d phi of the case's closure (g2 held: g2' = 0).
   const double x = gas_.phi * nu;
-  const double g2 = p_.local_g2 ? physics::contact_value_g2(x) : g2h_;
-  const double dg2 =
-      p_.local_g2 ? (2.0 * (1.0 - 7.0 * x / 16.0) - 7.0 / 16.0 * (1.0 - x)) / std::pow(1.0 - x, 3)
-                  : 0.0;
+  const auto pc = gas_.pair_correlation;
+  const double g2 = p_.local_g2 ? physics::contact_value_g2(x, pc) : g2h_;
+  const double dg2 = p_.local_g2 ? physics::contact_value_g2_derivative(x, pc) : 0.0;
   const double z = 1.0 + (1.0 + eps) * x * g2;
   const double dz = (1.0 + eps) * gas_.phi * (g2 + x * dg2);
   return 0.5 * theta * (z + nu * dz + z * z);

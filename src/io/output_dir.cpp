@@ -1,3 +1,5 @@
+#include <csignal>
+#include <cstdlib>
 #include <fstream>
 #include <viscogas/io/output_dir.hpp>
 
@@ -58,6 +60,12 @@ fs::path OutputDir::partial(const std::string& name) const {
 }
 
 void OutputDir::commit(const std::string& name) const {
+  static const long kill_at = [] {
+    const char* v = std::getenv("VISCOGAS_TEST_KILL_AT_COMMIT");
+    return v ? std::atol(v) : 0L;
+  }();
+  static long commits = 0;
+  if (kill_at > 0 && ++commits == kill_at) std::raise(SIGKILL);
   std::error_code ec;
   fs::rename(partial(name), final_path(name), ec);
   if (ec) throw OutputError("cannot rename " + partial(name).string() + ": " + ec.message());

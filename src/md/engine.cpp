@@ -37,7 +37,20 @@ Engine::Engine(double box_side, double sigma, double mass, const physics::Collis
   energy_ref_ = st.energy_ref;
   stats_ = st.stats;
   heat_ = st.heat;
+  if (st.tc > 0) {
+    if (st.last_collision.size() != st.disks.size())
+      throw std::invalid_argument("md: engine state with inconsistent sizes (TC model)");
+    tc_ = st.tc;
+    last_collision_ = st.last_collision;
+    tc_elastic_ = st.tc_elastic;
+  }
   rebuild();
+}
+
+void Engine::enable_tc_model(double tc) {
+  if (!(tc >= 0 && std::isfinite(tc))) throw std::invalid_argument("md: tc must be >= 0");
+  tc_ = tc;
+  last_collision_.assign(tc > 0 ? p_.size() : 0, -INFINITY);
 }
 
 // Disks (and their collision counts) in id order into p_; rebuild() then sorts them.
@@ -53,9 +66,11 @@ void Engine::load(const std::vector<Disk>& disks, const std::vector<std::uint64_
 }
 
 EngineState Engine::state() const {
-  EngineState st{
-      disks(), std::vector<std::uint64_t>(p_.size()), scale_, time_before_, energy_ref_, stats_,
-      heat_};
+  EngineState st{disks(),         std::vector<std::uint64_t>(p_.size()),
+                 scale_,          time_before_,
+                 energy_ref_,     stats_,
+                 heat_,           tc_,
+                 last_collision_, tc_elastic_};
   for (std::size_t k = 0; k < p_.size(); ++k) st.counts[id_[k]] = p_[k].count;
   return st;
 }
@@ -449,7 +464,17 @@ void Engine::collide(int i, int j) {
   const double g = (a.ux - b.ux) * ex + (a.uy - b.uy) * ey;  // > 0: approaching
   if (g > 0.0) {
     const double before = a.ux * a.ux + a.uy * a.uy + b.ux * b.ux + b.uy * b.uy;
-    const double eps = model_.restitution(scale_ * g);
+    double eps = model_.restitution(scale_ * g);
+    if (tc_ > 0) {  // the TC model: elastic if either disk collided less than tc ago
+      const double t = physical_time();
+      double& la = last_collision_[id_[i]];
+      double& lb = last_collision_[id_[j]];
+      if (t - la < tc_ || t - lb < tc_) {
+        eps = 1.0;
+        ++tc_elastic_;
+      }
+      la = lb = t;
+    }
     const double dv = 0.5 * (1.0 + eps) * g;
     a.ux -= dv * ex;
     a.uy -= dv * ey;
@@ -645,7 +670,9 @@ template <bool kHeatMoment>
 RunStop Engine::run_events(std::uint64_t target, double t_max) {
   const double threshold = 0.5 * energy_ref_ * p_.size();  // u2_ below it: rescale
   const bool timed = t_max < INFINITY;                     // (spares a division per event when not)
+  std::uint32_t events = 0;
   while (stats_.collisions < target) {
+    if ((++events & 0xFFFFu) == 0 && stop_check_ && stop_check_()) return RunStop::kInterrupted;
     const int i = queue_.top();
     if (i < 0) return RunStop::kNoEvents;  // no disk will move into another or out of its cell
     const double t = queue_.time(i);

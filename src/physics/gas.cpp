@@ -8,12 +8,42 @@ namespace viscogas::physics {
 
 using std::numbers::pi;
 
-double contact_value_g2(double phi) {
+namespace {
+// Torquato (1995), 2D: the freezing point and random close packing of hard disks.
+constexpr double kFreezing = 0.69, kRandomClosePacking = 0.82;
+
+double henderson(double phi) {
   return (1.0 - 7.0 * phi / 16.0) / ((1.0 - phi) * (1.0 - phi));
 }
+double henderson_derivative(double phi) {
+  return (2.0 * (1.0 - 7.0 * phi / 16.0) - 7.0 / 16.0 * (1.0 - phi)) / std::pow(1.0 - phi, 3);
+}
+}  // namespace
 
-EnskogDiskTransport enskog_disk_transport(double phi) {
-  const double g2 = contact_value_g2(phi), c = phi * phi * g2;
+double contact_value_g2(double phi, PairCorrelation pc) {
+  if (pc == PairCorrelation::kTorquato && phi > kFreezing)
+    return henderson(kFreezing) * (kRandomClosePacking - kFreezing) / (kRandomClosePacking - phi);
+  return henderson(phi);
+}
+
+double contact_value_g2_derivative(double phi, PairCorrelation pc) {
+  if (pc == PairCorrelation::kTorquato && phi > kFreezing) {
+    const double d = kRandomClosePacking - phi;
+    return henderson(kFreezing) * (kRandomClosePacking - kFreezing) / (d * d);
+  }
+  return henderson_derivative(phi);
+}
+
+double packing_limit(PairCorrelation pc) {
+  return pc == PairCorrelation::kTorquato ? kRandomClosePacking : 1.0;
+}
+
+const char* pair_correlation_name(PairCorrelation pc) {
+  return pc == PairCorrelation::kTorquato ? "torquato" : "henderson";
+}
+
+EnskogDiskTransport enskog_disk_transport(double phi, PairCorrelation pc) {
+  const double g2 = contact_value_g2(phi, pc), c = phi * phi * g2;
   return {1.0 / g2 + 2.0 * phi + (1.0 + 8.0 / pi) * c, 1.0 / g2 + 3.0 * phi + (2.25 + 4.0 / pi) * c,
           (16.0 / pi) * c};
 }
@@ -23,7 +53,7 @@ double Gas::number_density() const {
 }
 
 double Gas::g2() const {
-  return contact_value_g2(phi);
+  return contact_value_g2(phi, pair_correlation);
 }
 
 double Gas::collision_frequency(double T) const {
@@ -43,33 +73,33 @@ double Gas::compressibility(double eps) const {
 }
 
 namespace {
-// Z = 1 + 2 phi g2(phi) and phi dZ/dphi, with g2' of Henderson's form written out.
-std::pair<double, double> elastic_z(double phi) {
-  const double g2 = contact_value_g2(phi);
-  const double dg2 = (2.0 * (1.0 - 7.0 * phi / 16.0) - 7.0 / 16.0 * (1.0 - phi)) /
-                     ((1.0 - phi) * (1.0 - phi) * (1.0 - phi));
+// Z = 1 + 2 phi g2(phi) and phi dZ/dphi.
+std::pair<double, double> elastic_z(double phi, PairCorrelation pc) {
+  const double g2 = contact_value_g2(phi, pc);
+  const double dg2 = contact_value_g2_derivative(phi, pc);
   return {1.0 + 2.0 * phi * g2, phi * (2.0 * g2 + 2.0 * phi * dg2)};
 }
 }  // namespace
 
 double Gas::isobaric_density_response() const {
-  const auto [z, phi_dz] = elastic_z(phi);
+  const auto [z, phi_dz] = elastic_z(phi, pair_correlation);
   return 1.0 / (1.0 + phi_dz / z);
 }
 
 double Gas::heat_capacity_p() const {
-  const auto [z, phi_dz] = elastic_z(phi);
+  const auto [z, phi_dz] = elastic_z(phi, pair_correlation);
   return 1.0 + z * z / (z + phi_dz);
 }
 
 double Gas::structure_factor0() const {
-  const auto [z, phi_dz] = elastic_z(phi);
+  const auto [z, phi_dz] = elastic_z(phi, pair_correlation);
   return 1.0 / (z + phi_dz);
 }
 
 double Gas::thermal_diffusivity() const {
   const double kappa0 = (2.0 / sigma) * std::sqrt(T0 / (pi * mass));
-  return enskog_disk_transport(phi).kappa * kappa0 / (number_density() * heat_capacity_p());
+  return enskog_disk_transport(phi, pair_correlation).kappa * kappa0 /
+         (number_density() * heat_capacity_p());
 }
 
 double Gas::pressure(double T, double eps) const {

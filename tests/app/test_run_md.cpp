@@ -248,3 +248,37 @@ TEST_CASE("progress reports: the time left of a resumed run counts only its own 
   CHECK(app::duration_text(187.0) == "3m07s");
   CHECK(app::duration_text(8100.0) == "2h15m");
 }
+
+TEST_CASE("md TC model: collapse prevented, resumed runs repeat it exactly; without it, detected",
+          "[md]") {
+  const fs::path a = fs::temp_directory_path() / "viscogas-test-md-tc-a";
+  const fs::path b = fs::temp_directory_path() / "viscogas-test-md-tc-b";
+  fs::remove_all(a);
+  fs::remove_all(b);
+  // eps = 0.1 collapses within ~2 collisions per particle (docs/md.md, "Inelastic collapse").
+  const std::vector<std::string> base = {"gas.N=1000", "collision.model=\"constant\"",
+                                         "collision.eps=0.1", "md.end.value=60.0",
+                                         "md.checkpoint_interval=30.0", "output.snapshots=[]"};
+  auto with = base;
+  with.push_back("md.tc=1e-3");
+  const auto c = cases::load_case("md-quick", with);
+  run_and_resume(c, a, b);  // b resumed at C = 30: last collision times from the checkpoint
+  check_same_series(a, b);
+  std::ifstream ia(a / "summary.json"), ib(b / "summary.json");
+  const auto ja = nlohmann::json::parse(ia), jb = nlohmann::json::parse(ib);
+  CHECK(ja["status"] == "completed");
+  CHECK(ja["tc_model"] == jb["tc_model"]);
+  CHECK(ja["tc_model"]["elastic_collisions"].get<double>() > 0);
+  CHECK(ja["final"]["time"].get<double>() > 10.0);  // the clock runs on
+  fs::remove_all(a);
+  // Without the TC model: "failed: inelastic collapse", the outputs written up to there.
+  const auto off = cases::load_case("md-quick", base);
+  CHECK_THROWS_WITH(app::run_case(off, {a, false, true, "test"}),
+                    Catch::Contains("failed: inelastic collapse at C = "));
+  std::ifstream io(a / "summary.json");
+  const auto jo = nlohmann::json::parse(io);
+  CHECK(jo["status"].get<std::string>().rfind("failed: inelastic collapse", 0) == 0);
+  CHECK(jo["final"]["collisions_per_particle"].get<double>() < 10.0);
+  fs::remove_all(a);
+  fs::remove_all(b);
+}

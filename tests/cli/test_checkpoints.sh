@@ -1,10 +1,18 @@
 #!/usr/bin/env bash
 # Damaged checkpoints are refused with exit status 2 and a message naming the file and what
 # is wrong, at once (within 10 s), never resumed: truncated files, corrupt lengths, NaN and
-# out-of-box values, overlapping disks, a clock that runs backwards.
-# usage: test_checkpoints.sh VISCOGAS_BINARY
+# out-of-box values, overlapping disks, a clock that runs backwards. With `valgrind`, every
+# refusal runs under valgrind's memcheck and must also come within 5 s with no memcheck
+# error (no read of a byte the file did not hold, no allocation of a corrupt length).
+# usage: test_checkpoints.sh VISCOGAS_BINARY [valgrind]
 set -u
 bin="$1"
+under=() limit=10
+if [ "${2:-}" = valgrind ]; then
+  command -v valgrind >/dev/null || { echo "FAIL: valgrind not installed (tools/setup.sh installs it)"; exit 1; }
+  under=(valgrind -q --error-exitcode=99 --log-fd=3) limit=5
+fi
+refusals=0
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 fail=0
@@ -44,9 +52,12 @@ refused() {
   [ -d "$tmp/$name" ] && grep -q 'module = "hydro"' "$tmp/$name/case.toml" && case=hd-quick
   local extra=(--set gas.N=400 --set md.end.value=10.0 --set 'output.snapshots=[]')
   [ "$case" = hd-quick ] && extra=(--set hydro.nx=16 --set hydro.ny=16 --set hydro.end.value=20.0 --set 'output.snapshots=[]')
-  timeout 10 "$bin" run "$case" --quiet --resume "$tmp/$name" "${extra[@]}" "$@" > "$tmp/out" 2>&1
+  timeout "$limit" "${under[@]}" "$bin" run "$case" --quiet --resume "$tmp/$name" "${extra[@]}" "$@" \
+    > "$tmp/out" 2>&1 3> "$tmp/vg"
   local rc=$?
-  if [ "$rc" -ne 2 ]; then echo "FAIL: $name: exit $rc, expected 2"; cat "$tmp/out"; fail=1; return; fi
+  refusals=$((refusals + 1))
+  if [ -s "$tmp/vg" ]; then echo "FAIL: $name: memcheck errors:"; head -n 30 "$tmp/vg"; fail=1; return; fi
+  if [ "$rc" -ne 2 ]; then echo "FAIL: $name: exit $rc, expected 2 (124: over $limit s)"; cat "$tmp/out"; fail=1; return; fi
   if ! grep -qF -- "$pattern" "$tmp/out"; then echo "FAIL: $name: output lacks: $pattern"; cat "$tmp/out"; fail=1; fi
   grep -qF "$tmp/$name/checkpoint.bin" "$tmp/out" || { echo "FAIL: $name: the file is not named"; cat "$tmp/out"; fail=1; }
 }
@@ -120,5 +131,5 @@ refused hd-empty "checkpoint"
   --set 'output.snapshots=[]' || { echo "FAIL: the md checkpoint does not resume"; fail=1; }
 "$bin" run hd-quick --quiet --resume "$tmp/hd" --set hydro.nx=16 --set hydro.ny=16 \
   --set hydro.end.value=25.0 --set 'output.snapshots=[]' || { echo "FAIL: the hydro checkpoint does not resume"; fail=1; }
-[ "$fail" -eq 0 ] && echo "checkpoints: ok"
+[ "$fail" -eq 0 ] && echo "checkpoints: ok, $refusals damaged ones refused${under:+ under valgrind}"
 exit $fail

@@ -28,7 +28,7 @@ memcheck() {
     echo "FAIL $name: memcheck errors ($out/$name.vg):"
     head -n 40 "$out/$name.vg"
     fail=1
-  elif [ "$rc" -ne 0 ]; then
+  elif [ "$rc" -ne "${expect_rc:-0}" ]; then
     echo "FAIL $name: exit code $rc ($out/$name.log):"
     tail -n 5 "$out/$name.log"
     fail=1
@@ -40,6 +40,7 @@ memcheck() {
 # Cut short: md to 5 collisions per particle (or 5 time units; prl2004-md with 2e4 disks),
 # hydro to 10 collisions per particle (or time units) on 16 x 16 cells.
 for c in $("$bin" list | awk '{print $1}'); do
+  case $c in stress-*) continue ;; esac  # label stress runs them; two of them below
   module=$("$bin" show "$c" | sed -n 's/^module = "\(.*\)"/\1/p')
   case $module in
     md)
@@ -55,6 +56,12 @@ for c in $("$bin" list | awk '{print $1}'); do
   esac
   memcheck "$c" run "$c" --out "$out/$c" --force --quiet "$@"
 done
+
+# The TC model (md), and a hydro run that fails (the packing guard; its last state written).
+memcheck stress-eps0.5-md run stress-eps0.5-md --out "$out/stress-eps0.5-md" --force --quiet \
+  --set md.end.value=5 --set gas.N=2000
+expect_rc=1 memcheck stress-collapse-k0.02 run stress-collapse-k0.02 --out "$out/stress-collapse" \
+  --force --quiet
 
 # Checkpoints: md, and hydro with an explicit and the IMEX stepper, each run to an end and
 # then extended to a later one with --resume.

@@ -108,6 +108,17 @@ s3=$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['s
 if [ "$rc1" -ne 1 ] || [ "$rc3" -eq 0 ] || [ "$s1" != "$s3" ] || [[ "$s1" != failed:*cell* ]]; then
   echo "FAIL: a breakdown on 3 ranks: exit $rc3 (serial $rc1), status '$s3' against '$s1'"; fail=1
 fi
+# The packing guard and the stall guard (their densest cell found across ranks), likewise.
+for stress in "stress-eps0.5-hd" "stress-gamma0.3 --set hydro.min_step_ratio=0.3"; do
+  read -r name extra <<< "$stress"
+  "$bin" run $name --quiet $extra --out "$tmp/$name-serial" 2>/dev/null
+  mpi 2 run $name --quiet $extra --out "$tmp/$name-2" >/dev/null 2>&1
+  s1=$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['status'])" "$tmp/$name-serial/summary.json" 2>&1)
+  s2=$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['status'])" "$tmp/$name-2/summary.json" 2>&1)
+  if [ "$s1" != "$s2" ] || [[ "$s1" != failed:*cell* ]]; then
+    echo "FAIL: $name on 2 ranks: status '$s2' against '$s1'"; fail=1
+  fi
+done
 
 # Refusals: exit status 2 and the message, from rank 0 only, never a hang (timeout 300).
 refused() {  # refused NP PATTERN ARGS...

@@ -7,6 +7,7 @@
 
 using Catch::Matchers::WithinRel;
 using viscogas::physics::Gas;
+using viscogas::physics::PairCorrelation;
 
 TEST_CASE("paper gas: n, g2, omega0, l0, L, P/nT", "[unit]") {
   const Gas g{.phi = 0.2, .sigma = 1.0, .mass = 1.0, .T0 = 1.0};
@@ -33,12 +34,12 @@ TEST_CASE("collision frequency scales as sqrt(T); EOS is linear in T", "[unit]")
 TEST_CASE("dense Enskog transport of disks: Gass's coefficients, and the dilute limit", "[unit]") {
   // Gass, J. Chem. Phys. 54, 1898 (1971), evaluated by hand at phi = 0.2 (g2 = 1.4257812):
   // eta/eta0 = 1.30363, kappa/kappa0 = 1.50230, eta_b/eta0 = 0.290458 (gas.hpp).
-  const auto e = viscogas::physics::enskog_disk_transport(0.2);
+  const auto e = viscogas::physics::enskog_disk_transport(0.2, PairCorrelation::kHenderson);
   CHECK_THAT(e.eta, WithinRel(1.30363, 1e-5));
   CHECK_THAT(e.kappa, WithinRel(1.50230, 1e-5));
   CHECK_THAT(e.bulk, WithinRel(0.290458, 1e-5));
   // phi -> 0: the dilute gas (eta0, kappa0, no bulk viscosity).
-  const auto d = viscogas::physics::enskog_disk_transport(1e-9);
+  const auto d = viscogas::physics::enskog_disk_transport(1e-9, PairCorrelation::kHenderson);
   CHECK_THAT(d.eta, WithinRel(1.0, 1e-8));
   CHECK_THAT(d.kappa, WithinRel(1.0, 1e-8));
   CHECK(d.bulk < 1e-17);
@@ -73,4 +74,38 @@ TEST_CASE("structure factor S(0) of the elastic gas and the coarse-graining boxe
   CHECK(viscogas::physics::coarse_boxes_per_side(626.657, 27.47) == 23);
   CHECK(viscogas::physics::coarse_boxes_per_side(100.0, 500.0) == 1);
   CHECK(viscogas::physics::coarse_boxes_per_side(100.0, 10.0) == 10);
+}
+
+TEST_CASE("pair correlation: Torquato's form is Henderson's to freezing, continuous, diverges at 0.82",
+          "[unit]") {
+  using viscogas::physics::contact_value_g2;
+  using viscogas::physics::contact_value_g2_derivative;
+  using viscogas::physics::packing_limit;
+  using PC = PairCorrelation;
+  // Torquato, PRE 51, 3170 (1995), disks: freezing phi_f = 0.69, random close packing 0.82.
+  for (double phi : {0.0, 0.2, 0.5, 0.69})
+    CHECK(contact_value_g2(phi, PC::kTorquato) == contact_value_g2(phi, PC::kHenderson));
+  const double below = contact_value_g2(0.69, PC::kTorquato);
+  CHECK_THAT(contact_value_g2(0.69 + 1e-12, PC::kTorquato), WithinRel(below, 1e-10));
+  CHECK_THAT(contact_value_g2(0.81, PC::kTorquato), WithinRel(below * 0.13 / 0.01, 1e-12));
+  CHECK(contact_value_g2(0.82 - 1e-12, PC::kTorquato) > 1e10);
+  CHECK(packing_limit(PC::kTorquato) == 0.82);
+  CHECK(packing_limit(PC::kHenderson) == 1.0);
+  // The derivative (the sound speed's) against central differences, on both branches.
+  for (auto pc : {PC::kHenderson, PC::kTorquato})
+    for (double phi : {0.2, 0.6, 0.75, 0.8}) {
+      const double h = 1e-6;
+      const double fd =
+          (contact_value_g2(phi + h, pc) - contact_value_g2(phi - h, pc)) / (2.0 * h);
+      CHECK_THAT(contact_value_g2_derivative(phi, pc), WithinRel(fd, 1e-7));
+    }
+  // The paper's gas: the same g2, S(0) and Enskog transport with either closure.
+  const Gas h{.phi = 0.2};
+  const Gas t{.phi = 0.2, .pair_correlation = PC::kTorquato};
+  CHECK(h.g2() == t.g2());
+  CHECK(h.structure_factor0() == t.structure_factor0());
+  // A dense gas past freezing: Torquato's g2 and its compressibility are larger.
+  const Gas hd{.phi = 0.75}, td{.phi = 0.75, .pair_correlation = PC::kTorquato};
+  CHECK(td.g2() > 1.2 * hd.g2());  // 13.49 against 10.75
+  CHECK(td.structure_factor0() < hd.structure_factor0());
 }

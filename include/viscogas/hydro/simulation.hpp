@@ -26,6 +26,9 @@ struct RunSettings {
   int coarse_boxes = 0;
   double coarse_thermal_variance = NAN;
   long max_steps = 100000000;
+  // A step in tau below min_step_ratio x the run's first step (not one cut short to land on
+  // the end) fails the run: it has stalled. 0: never.
+  double min_step_ratio = 1e-5;
 };
 
 // The first value of state y that a run refuses, field by field (nu, p_x, p_y, Theta) and cell
@@ -69,7 +72,11 @@ struct RunResult {
   long steps = 0, rhs_evaluations = 0, restarts = 0, failed_steps = 0;
   std::vector<std::pair<std::string, long>> stepper_counters;  // TimeStepper::counters()
   double wall_seconds = 0;
+  // The state the run ended in; a failed run's is the last one it kept (`kept`).
   std::vector<double> final_state;
+  // A failed run: the last finite state (the step before a non-finite or non-positive one),
+  // or the state whose packing passed the closure's limit. Written to results.h5.
+  std::optional<Snapshot> kept;
 };
 
 // A run between two steps, everything its continuation depends on: the state, the loop's

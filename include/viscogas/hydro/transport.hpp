@@ -76,6 +76,9 @@ class Transport {
   const TransportParams& params() const { return p_; }
   double beta() const { return beta_; }
   double packing_fraction() const { return gas_.phi; }  // phi_h, of nu = 1
+  // The closure's packing limit (physics::packing_limit): no local phi_h nu at or past it.
+  double packing_limit() const { return physics::packing_limit(gas_.pair_correlation); }
+  physics::PairCorrelation pair_correlation() const { return gas_.pair_correlation; }
 
  private:
   physics::Gas gas_;

@@ -28,6 +28,9 @@ class OutputDir {
   std::filesystem::path partial(const std::string& name) const;
   std::filesystem::path final_path(const std::string& name) const { return dir_ / name; }
   // Renames the partial file to its final name.
+  // The environment variable VISCOGAS_TEST_KILL_AT_COMMIT=K (a test hook,
+  // tests/cli/test_kill.sh) makes the process's K-th commit kill the process (SIGKILL) just
+  // before its rename.
   void commit(const std::string& name) const;
   // Writes text atomically (partial, then rename).
   void write_text(const std::string& name, const std::string& text) const;

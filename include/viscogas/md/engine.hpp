@@ -77,12 +77,18 @@ struct EngineState {
   double scale = 1.0, time_before = 0.0, energy_ref = 1.0;
   MdStats stats;
   HeatMoment heat;  // heat.interval = 0: not computed
+  // The TC model (Engine::enable_tc_model): tc = 0 off; each disk's last collision (physical
+  // time, id order) and the collisions it made elastic.
+  double tc = 0.0;
+  std::vector<double> last_collision;
+  std::uint64_t tc_elastic = 0;
 };
 
 enum class RunStop {
-  kCollisions,  // the requested number of collisions happened
-  kTime,        // physical time t_max reached
-  kNoEvents,    // nothing will ever happen in the box (every disk at rest)
+  kCollisions,   // the requested number of collisions happened
+  kTime,         // physical time t_max reached
+  kNoEvents,     // nothing will ever happen in the box (every disk at rest)
+  kInterrupted,  // the stop check (set_stop_check) asked to stop
 };
 
 class Engine {
@@ -124,6 +130,16 @@ class Engine {
   // The samples of G since the last call, up to the current time (x, y interleaved): the
   // k-th sample since enable_heat_moment at its time + k interval.
   std::vector<double> take_heat_moment_samples();
+  // The TC model of Luding & McNamara, Granular Matter 1, 113 (1998): a collision is elastic
+  // if either disk collided less than physical time tc before, so that no cluster can collapse
+  // inelastically (infinitely many collisions in finite time). tc = 0: off (the default; the
+  // viscoelastic eps tends to 1 at small impact speeds and needs none).
+  void enable_tc_model(double tc);
+  std::uint64_t tc_elastic_collisions() const { return tc_elastic_; }
+  // A check that run() calls every 65 536 events (~30 ms at N = 1e5); when it returns true,
+  // run() stops between two events with RunStop::kInterrupted (the state stays consistent:
+  // resync() then state() is a checkpoint). nullptr: none.
+  void set_stop_check(bool (*stop)()) { stop_check_ = stop; }
   // Smallest pair distance / sigma over all pairs (cell lists; call after synchronise()).
   double min_separation() const;
   double box_side() const { return L_; }
@@ -238,6 +254,10 @@ class Engine {
   double u2_ = 0.0;    // sum of u^2, updated at each collision, recomputed at each rebuild
   MdStats stats_;
   HeatMoment heat_;
+  double tc_ = 0.0;                     // the TC model's tc (0: off)
+  std::vector<double> last_collision_;  // by id, physical time (TC model only)
+  std::uint64_t tc_elastic_ = 0;
+  bool (*stop_check_)() = nullptr;
   double heat_kx_ = 0.0, heat_ky_ = 0.0;  // sum_i v_i e_i (physical), if heat_.interval > 0
   std::vector<double> heat_samples_;      // not yet taken
 };

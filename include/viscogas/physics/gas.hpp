@@ -3,7 +3,8 @@
 //
 //   n     = 4 phi / (pi sigma^2)                     number density
 //   g2    = (1 - 7 phi/16) / (1 - phi)^2             contact value of the pair correlation
-//                                                    (Henderson; paper, below Eq. 3)
+//                                                    (Henderson; paper, below Eq. 3), or a
+//                                                    dense-limit form (PairCorrelation)
 //   omega = 2 n sigma g2 sqrt(pi T / m)              Enskog collision frequency per particle
 //   l0    = 1 / (sqrt(2 pi) n sigma g2)              mean free path (paper, before Eq. 9)
 //   P     = n T [1 + (1 + eps) phi g2]               equation of state (paper, after Eq. 6)
@@ -14,11 +15,31 @@
 
 namespace viscogas::physics {
 
+// The contact value g2(phi) of the pair correlation: the closure every Enskog quantity uses
+// (EOS, collision frequency, transport, cooling). Case key gas.pair_correlation.
+//   kHenderson: g2 = (1 - 7 phi/16) / (1 - phi)^2 (D. Henderson, Mol. Phys. 30, 971 (1975); the
+//               paper's, below Eq. 3). Finite up to phi = 1, beyond what disks can pack.
+//   kTorquato:  Henderson's up to the freezing point phi_f = 0.69, then
+//               g2(phi_f) (phi_c - phi_f) / (phi_c - phi), diverging at random close packing
+//               phi_c = 0.82 (S. Torquato, Phys. Rev. E 51, 3170 (1995), its 2D form).
+enum class PairCorrelation { kHenderson, kTorquato };
+
+double contact_value_g2(double phi, PairCorrelation pc);
+double contact_value_g2_derivative(double phi, PairCorrelation pc);  // d g2 / d phi
+// The packing fraction at which the closure's g2 diverges, beyond which it describes nothing:
+// 1 for kHenderson, random close packing phi_c = 0.82 for kTorquato. Henderson's passes
+// hexagonal close packing (kHexagonalClosePacking), which no packing of disks exceeds: the
+// paper's 50^2 run packs cells to phi = 0.97 (docs/hydro.md, "Pair correlation").
+double packing_limit(PairCorrelation pc);
+inline constexpr double kHexagonalClosePacking = 0.906899682117108925;  // pi / (2 sqrt 3)
+const char* pair_correlation_name(PairCorrelation pc);
+
 struct Gas {
   double phi = 0.2;
   double sigma = 1.0;
   double mass = 1.0;
   double T0 = 1.0;
+  PairCorrelation pair_correlation = PairCorrelation::kHenderson;
 
   double number_density() const;
   double g2() const;
@@ -53,11 +74,8 @@ struct Gas {
 // grid, and the md's disks, are averaged over the same boxes.
 int coarse_boxes_per_side(double box_side, double length);
 
-// Contact value g2(phi) on its own, for local densities (hydro uses phi(n)).
-double contact_value_g2(double phi);
-
 // The dense Enskog transport coefficients of elastic hard disks to first Sonine order, at
-// packing fraction phi with g2 = contact_value_g2(phi) (D. M. Gass, J. Chem. Phys. 54, 1898
+// packing fraction phi with g2 = contact_value_g2(phi, pc) (D. M. Gass, J. Chem. Phys. 54, 1898
 // (1971); the d = 2, alpha = 1 case of Garzo, Dufty, PRE 59, 5895 (1999)), in units of the
 // dilute eta0 = (1/(2 sigma)) sqrt(m T/pi) and kappa0 = (2/sigma) sqrt(T/(pi m)):
 //   eta   / eta0   = 1/g2 + 2 phi + (1 + 8/pi) phi^2 g2,
@@ -67,6 +85,6 @@ double contact_value_g2(double phi);
 struct EnskogDiskTransport {
   double eta, kappa, bulk;
 };
-EnskogDiskTransport enskog_disk_transport(double phi);
+EnskogDiskTransport enskog_disk_transport(double phi, PairCorrelation pc);
 
 }  // namespace viscogas::physics
