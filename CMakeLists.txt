@@ -83,8 +83,8 @@ target_include_directories(viscogas_hydro SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 viscogas_library(md src/md/engine.cpp src/md/event_calendar.cpp)
 target_link_libraries(viscogas_md PUBLIC viscogas_physics)
 
-viscogas_library(io src/io/output_dir.cpp src/io/hdf5_file.cpp)
-target_link_libraries(viscogas_io PUBLIC hdf5::hdf5)
+viscogas_library(io src/io/output_dir.cpp src/io/hdf5_file.cpp src/io/xdmf.cpp)
+target_link_libraries(viscogas_io PUBLIC hdf5::hdf5 PRIVATE fmt::fmt)
 
 viscogas_library(cases src/cases/case.cpp src/cases/schema.cpp src/cases/schema_common.cpp
                  src/cases/schema_linear.cpp src/cases/schema_hydro.cpp src/cases/schema_md.cpp

@@ -4,6 +4,8 @@
 #   tools/setup.sh            install + configure + build
 #   BUILD_DIR=... tools/setup.sh
 #   VISCOGAS_BUILD_TYPE=RelWithDebInfo VISCOGAS_SANITIZE=address BUILD_DIR=... tools/setup.sh
+#   VISCOGAS_PARAVIEW=1 tools/setup.sh   also ParaView's pvpython and xvfb (~180 packages),
+#                                        for the ParaView check of the XDMF files (test_xdmf.sh)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$root/build}"
@@ -12,6 +14,7 @@ packages=(g++ cmake make pkg-config valgrind openmpi-bin libopenmpi-dev
   libsundials-dev libsuitesparse-dev libeigen3-dev libhdf5-dev
   catch2 libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   python3-matplotlib python3-h5py python3-numpy python3-scipy)
+[ -n "${VISCOGAS_PARAVIEW:-}" ] && packages+=(paraview python3-paraview xvfb xauth)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,5 +1,5 @@
 // Case -> hydro objects, run, checkpoints and --resume, and the outputs summary.json,
-// results.h5, fields.xdmf (layout in docs/outputs.md).
+// results.h5, fields.xdmf and fields-time.xdmf (layout in docs/outputs.md).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -19,6 +19,7 @@
 #include <viscogas/hydro/simulation.hpp>
 #include <viscogas/io/binary.hpp>
 #include <viscogas/io/output_dir.hpp>
+#include <viscogas/io/xdmf.hpp>
 
 namespace viscogas::app {
 namespace {
@@ -552,6 +553,7 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
         h5.write(grp + "/theta", sn.fields.theta, ny, nx);
         h5.write(grp + "/wx", sn.fields.wx, ny, nx);
         h5.write(grp + "/wy", sn.fields.wy, ny, nx);
+        h5.write_vectors(grp + "/w", sn.fields.wx, sn.fields.wy, {ny, nx});  // for ParaView
       }
       if (r.kept) {  // a failed run's last sound state (simulation.hpp, RunResult::kept)
         const auto ny = static_cast<std::size_t>(g.ny), nx = static_cast<std::size_t>(g.nx);
@@ -567,32 +569,23 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
       h5.close();
     }
     od.commit("results.h5");
-    // XDMF beside it, so ParaView opens the snapshots as a time series (Time = collisions).
-    std::string x =
-        "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-        "  <Grid Name=\"snapshots\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (std::size_t q = 0; q < r.snapshots.size(); ++q) {
-      x +=
-          fmt::format("   <Grid Name=\"s{:03d}\" GridType=\"Uniform\">\n    <Time Value=\"{}\"/>\n",
-                      q, r.snapshots[q].collisions);
-      x += fmt::format("    <Topology TopologyType=\"2DCoRectMesh\" Dimensions=\"{} {}\"/>\n",
-                       g.ny + 1, g.nx + 1);
-      x += fmt::format(
-          "    <Geometry GeometryType=\"ORIGIN_DXDY\">\n"
-          "     <DataItem Dimensions=\"2\" Format=\"XML\">0 0</DataItem>\n"
-          "     <DataItem Dimensions=\"2\" Format=\"XML\">{} {}</DataItem>\n    </Geometry>\n",
-          g.hy, g.hx);
-      for (const char* field : {"nu", "theta", "wx", "wy"})
-        x += fmt::format(
-            "    <Attribute Name=\"{0}\" Center=\"Cell\">\n     <DataItem Dimensions=\"{1} {2}\" "
-            "NumberType=\"Float\" Precision=\"8\" "
-            "Format=\"HDF\">results.h5:/snapshots/{3:03d}/{0}</DataItem>\n"
-            "    </Attribute>\n",
-            field, g.ny, g.nx, q);
-      x += "   </Grid>\n";
+    // XDMF beside it (io/xdmf.hpp): ParaView opens the snapshots as a time series in the x-y
+    // plane, lengths in sigma, w = (wx, wy) a vector; fields.xdmf by collisions per particle,
+    // fields-time.xdmf by physical time.
+    const double sigma_per_length = p.box_side / g.lx;  // the reduced length is l0/2
+    for (const bool by_time : {false, true}) {
+      io::Xdmf x("results.h5", "sigma",
+                 by_time ? "physical time t" : "collisions per particle C");
+      for (std::size_t q = 0; q < r.snapshots.size(); ++q) {
+        const auto& sn = r.snapshots[q];
+        const double t = p.frame->time(sn.tau);
+        x.add_cells(fmt::format("/snapshots/{:03d}", q), by_time ? t : sn.collisions,
+                    {{"collisions", sn.collisions}, {"tau", sn.tau}, {"time", t}}, g.nx, g.ny,
+                    g.hx * sigma_per_length, g.hy * sigma_per_length,
+                    {"nu", "theta", "wx", "wy"}, {"w"});
+      }
+      od.write_text(by_time ? "fields-time.xdmf" : "fields.xdmf", x.text());
     }
-    x += "  </Grid>\n </Domain>\n</Xdmf>\n";
-    od.write_text("fields.xdmf", x);
   }
   // A resumed run's case (an extended run's: the new one) replaces case.toml, before
   // summary.json (written last: a completed run is one whose case.toml and summary.json say so).

@@ -16,6 +16,7 @@
 #include <viscogas/cases/case_physics.hpp>
 #include <viscogas/io/binary.hpp>
 #include <viscogas/io/output_dir.hpp>
+#include <viscogas/io/xdmf.hpp>
 #include <viscogas/md/engine.hpp>
 
 namespace viscogas::app {
@@ -665,6 +666,7 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
         h5.write("/heat_moment/G", rs.heat_samples, rs.heat_samples.size() / 2, 2);
       }
       h5.create_group("/snapshots");
+      h5.write_indices("/particle_vertices", n);  // the disks as points (particles.xdmf)
       for (std::size_t q = 0; q < rs.snapshots.size(); ++q) {
         const auto& sn = rs.snapshots[q];
         const std::string g = fmt::format("/snapshots/{:03d}", q);
@@ -675,17 +677,37 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
         h5.write(g + "/y", sn.y);
         h5.write(g + "/vx", sn.vx);
         h5.write(g + "/vy", sn.vy);
+        // The same as 3-vectors, for ParaView (particles.xdmf, fields.xdmf).
+        h5.write_vectors(g + "/position", sn.x, sn.y, {sn.x.size()});
+        h5.write_vectors(g + "/v", sn.vx, sn.vy, {sn.x.size()});
         if (!sn.nu.empty()) {
           const auto rows = static_cast<std::size_t>(gy), cols = static_cast<std::size_t>(gx);
           h5.write(g + "/nu", sn.nu, rows, cols);
           h5.write(g + "/wx", sn.wx, rows, cols);
           h5.write(g + "/wy", sn.wy, rows, cols);
           h5.write(g + "/T", sn.theta, rows, cols);
+          h5.write_vectors(g + "/w", sn.wx, sn.wy, {rows, cols});
         }
       }
       h5.close();
     }
     od.commit("results.h5");
+    // XDMF beside it (io/xdmf.hpp), Time = collisions per particle: the disks as points with
+    // their velocity, and (with output.fields_grid) the coarse-grained fields as cells.
+    io::Xdmf points("results.h5", "sigma", "collisions per particle C");
+    io::Xdmf fields("results.h5", "sigma", "collisions per particle C");
+    for (std::size_t q = 0; q < rs.snapshots.size(); ++q) {
+      const auto& sn = rs.snapshots[q];
+      const std::string g = fmt::format("/snapshots/{:03d}", q);
+      const io::Xdmf::Info info = {{"collisions", sn.collisions}, {"time", sn.time}};
+      points.add_points(g, sn.collisions, info, sn.x.size(), "/particle_vertices", "position",
+                        {"vx", "vy"}, {"v"});
+      if (!sn.nu.empty())
+        fields.add_cells(g, sn.collisions, info, gx, gy, L / gx, L / gy, {"nu", "T", "wx", "wy"},
+                         {"w"});
+    }
+    od.write_text("particles.xdmf", points.text());
+    if (gx > 0) od.write_text("fields.xdmf", fields.text());
   }
   // A resumed run's case (an extended run's: the new one) replaces case.toml, before
   // summary.json (written last: a completed run is one whose case.toml and summary.json say so).

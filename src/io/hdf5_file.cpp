@@ -54,6 +54,35 @@ void Hdf5File::write(const std::string& path, const std::vector<double>& data, s
   write_dataset(path, data, {rows, cols});
 }
 
+void Hdf5File::write_vectors(const std::string& path, const std::vector<double>& x,
+                             const std::vector<double>& y, const std::vector<std::size_t>& shape) {
+  std::size_t n = 1;
+  for (auto d : shape) n *= d;
+  if (x.size() != n || y.size() != n) throw OutputError("HDF5: shape mismatch for " + path);
+  std::vector<double> v(3 * n, 0.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    v[3 * k] = x[k];
+    v[3 * k + 1] = y[k];
+  }
+  std::vector<hsize_t> dims(shape.begin(), shape.end());
+  dims.push_back(3);
+  write_dataset(path, v, dims);
+}
+
+void Hdf5File::write_indices(const std::string& path, std::size_t n) {
+  std::vector<long long> v(n);
+  for (std::size_t k = 0; k < n; ++k) v[k] = static_cast<long long>(k);
+  const hsize_t dims[1] = {n};
+  Handle space{checked(H5Screate_simple(1, dims, nullptr), "dataspace"), H5Sclose};
+  Handle set{checked(H5Dcreate2(file_, path.c_str(), H5T_NATIVE_LLONG, space.id, H5P_DEFAULT,
+                                H5P_DEFAULT, H5P_DEFAULT),
+                     "dataset " + path),
+             H5Dclose};
+  if (n > 0)
+    check(H5Dwrite(set.id, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
+          "write " + path);
+}
+
 void Hdf5File::write_dataset(const std::string& path, const std::vector<double>& data,
                              const std::vector<hsize_t>& dims) {
   Handle space{

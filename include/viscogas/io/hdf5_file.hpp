@@ -24,6 +24,12 @@ class Hdf5File {
   // 2D dataset, row-major rows x cols.
   void write(const std::string& path, const std::vector<double>& data, std::size_t rows,
              std::size_t cols);
+  // The 2-vectors (x[k], y[k]) as 3-vectors (x, y, 0): a dataset of shape (shape..., 3), the
+  // form ParaView reads as a vector (io/xdmf.hpp). x and y hold the product of shape values.
+  void write_vectors(const std::string& path, const std::vector<double>& x,
+                     const std::vector<double>& y, const std::vector<std::size_t>& shape);
+  // 1D integer (int64) dataset 0, 1, ..., n - 1 (e.g. the vertices of a point set for XDMF).
+  void write_indices(const std::string& path, std::size_t n);
   // Attributes on an object (group or dataset) at obj_path ("/" for the root).
   void attribute(const std::string& obj_path, const std::string& name, double value);
   void attribute(const std::string& obj_path, const std::string& name, long long value);
