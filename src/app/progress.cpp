@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <viscogas/app/progress.hpp>
@@ -11,7 +12,8 @@ Progress::Progress(bool quiet)
     : on_(!quiet), tty_(isatty(STDERR_FILENO) != 0), last_(clock::now()) {}
 
 bool Progress::due() const {
-  return on_ && clock::now() - last_ > (tty_ ? std::chrono::seconds(1) : std::chrono::seconds(60));
+  using std::chrono::seconds;
+  return on_ && clock::now() - last_ > (tty_ ? seconds(1) : printed_ ? seconds(60) : seconds(10));
 }
 
 double Progress::seconds_since_report() const {
@@ -29,12 +31,18 @@ void Progress::report(const std::string& text, double fraction) {
 }
 
 double Progress::time_left(double fraction, double seconds) {
-  // Rate of progress, smoothed over the last few reports (runs slow down as the gas
-  // clusters, so the rate since the start would promise too little time left).
-  const double rate = seconds > 0 ? (fraction - last_fraction_) / seconds : 0.0;
-  rate_ = rate_ > 0 ? 0.7 * rate_ + 0.3 * rate : rate;
-  last_fraction_ = fraction;
-  return rate_ > 0 ? (1.0 - fraction) / rate_ : INFINITY;
+  elapsed_ += seconds;
+  const double g = (fraction - start_fraction_) / (1.0 - start_fraction_);
+  reports_.emplace_back(elapsed_, g);
+  // The report at or just after half the elapsed time (older ones are no longer needed).
+  while (reports_.size() > 2 && reports_[1].first <= 0.5 * elapsed_) reports_.pop_front();
+  if (!(g > 0.0)) return INFINITY;
+  if (g >= 1.0) return 0.0;
+  const auto [t_half, g_half] = reports_.front();
+  double p = 1.0;  // the first report: the plain rate
+  if (reports_.size() > 1 && g_half > 0.0 && g > g_half && t_half > 0.0)
+    p = std::clamp(std::log(g / g_half) / std::log(elapsed_ / t_half), 0.2, 10.0);
+  return elapsed_ * (std::pow(g, -1.0 / p) - 1.0);
 }
 
 void Progress::finish() {

@@ -4,7 +4,9 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <cmath>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <viscogas/app/progress.hpp>
 #include <viscogas/app/run.hpp>
@@ -242,11 +244,46 @@ TEST_CASE("progress reports: the time left of a resumed run counts only its own 
   CHECK(resumed.time_left(0.6, 10.0) == Approx(40.0));
   app::Progress fresh(true);
   CHECK(fresh.time_left(0.1, 10.0) == Approx(90.0));
-  // Later reports smooth the rate: 0.7 of the old one and 0.3 of the last interval's.
-  CHECK(fresh.time_left(0.2, 20.0) == Approx(0.8 / (0.7 * 0.01 + 0.3 * 0.005)));
+  // A later report takes the power g ~ t^p between half its time and now: 0.1 at 10 s and
+  // 0.2 at 30 s give p = ln 2 / ln 3, and the end at 30 s x 0.2^(-1/p).
+  const double p = std::log(2.0) / std::log(3.0);
+  CHECK(fresh.time_left(0.2, 20.0) == Approx(30.0 * (std::pow(0.2, -1.0 / p) - 1.0)));
+  // Progress at a constant rate (p = 1): the plain rate's time left at every report.
+  app::Progress steady(true);
+  for (int k = 1; k <= 9; ++k) CHECK(steady.time_left(0.1 * k, 5.0) == Approx(5.0 * (10 - k)));
   CHECK(app::duration_text(40.0) == "40s");
   CHECK(app::duration_text(187.0) == "3m07s");
   CHECK(app::duration_text(8100.0) == "2h15m");
+}
+
+TEST_CASE("progress reports: on a recorded trace of prl2004-hd the predicted end converges",
+          "[unit]") {
+  // tests/data/progress/prl2004-hd.tsv: wall seconds and fraction done, one report a second,
+  // of the 51 s run (its progress in collisions speeds up ~t^2 as the gas cools).
+  std::ifstream in(fs::path(VISCOGAS_SOURCE_DIR) / "tests/data/progress/prl2004-hd.tsv");
+  std::vector<std::pair<double, double>> trace;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    double t, f;
+    row >> t >> f;
+    trace.emplace_back(t, f);
+  }
+  REQUIRE(trace.size() > 40);
+  const double end = trace.back().first;
+  app::Progress progress(true);
+  double previous = 0.0, worst_after_25 = 0.0, worst_after_35 = 0.0;
+  for (std::size_t k = 0; k + 1 < trace.size(); ++k) {
+    const auto [t, f] = trace[k];
+    const double error = std::abs(t + progress.time_left(f, t - previous) - end) / end;
+    previous = t;
+    if (t > 0.25 * end) worst_after_25 = std::max(worst_after_25, error);
+    if (t > 0.35 * end) worst_after_35 = std::max(worst_after_35, error);
+  }
+  // The rate-based estimate it replaces was 100% off at a third of the run, 41% at 43%.
+  // Before a quarter the run's early, slower phase misleads any estimate (1 300 s at 12%).
+  CHECK(worst_after_25 < 0.25);
+  CHECK(worst_after_35 < 0.10);
 }
 
 TEST_CASE("md TC model: collapse prevented, resumed runs repeat it exactly; without it, detected",

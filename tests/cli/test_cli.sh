@@ -276,4 +276,11 @@ also "B has the disks of the strip x in"
 expect 0 "from the checkpoint in $tmp/m at C = 20" -- "$bin" bench md --spread --checkpoint "$tmp/m"
 expect 2 "--spread takes one size (--sizes N) or --checkpoint DIR, and no other option" -- "$bin" bench md --spread --repeat 2
 expect 2 "--spread is an option of bench md" -- "$bin" bench hydro --spread
+# Progress in a log (stderr not a terminal): a first line within 10 s, with the time left.
+timeout -s TERM 13 "$bin" run prl2004-hd --out "$tmp/log-progress" > /dev/null 2> "$tmp/progress.log"
+if grep -q "collisions/particle.*%, about .* left)" "$tmp/progress.log"; then
+  echo "ok: a log gets its first progress line within 10 s"
+else
+  echo "FAIL: no progress line in a log within 13 s:"; cat "$tmp/progress.log"; fail=1
+fi
 exit $fail
