@@ -396,7 +396,10 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
   } else {
     auto disks = md::initial_disks(n, L, gas.sigma, gas.T0, gas.mass,
                                    static_cast<std::uint64_t>(c.get_int("seed")));
-    if (const auto kind = c.get_string("md.initial.kind"); kind == "temperature_mode")
+    if (const auto kind = c.get_string("md.initial.kind"); kind == "equilibrated")
+      disks = md::equilibrated_disks(disks, L, gas.sigma, gas.T0, gas.mass,
+                                     c.get_float("md.initial.melt"));
+    else if (kind == "temperature_mode")
       md::add_temperature_wave(disks, L, c.get_float("md.initial.amplitude"),
                                static_cast<int>(c.get_int("md.initial.mode_index")));
     else if (kind == "heat_mode")

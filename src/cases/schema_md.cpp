@@ -56,12 +56,23 @@ void add_md_schema(Schema& s) {
   k.push_back(
       {.path = "md.initial.kind",
        .type = ValueType::kString,
-       .description = "initial state: a melted square lattice (physics.md s.7), with a "
-                      "flow wave for shear_mode and longitudinal_mode, a temperature wave for "
-                      "temperature_mode (at uniform pressure: heat_mode, the heat mode)",
+       .description = "initial state: a square lattice (physics.md s.7), with a flow wave for "
+                      "shear_mode and longitudinal_mode, a temperature wave for "
+                      "temperature_mode (at uniform pressure: heat_mode, the heat mode); "
+                      "equilibrated: the lattice melted elastically for md.initial.melt "
+                      "collisions per particle, then E = T0 and no momentum, the clock at 0",
        .default_toml = "\"lattice\"",
-       .choices = {"lattice", "shear_mode", "longitudinal_mode", "temperature_mode", "heat_mode"},
+       .choices = {"lattice", "equilibrated", "shear_mode", "longitudinal_mode",
+                   "temperature_mode", "heat_mode"},
        .when = {md}});
+  k.push_back({.path = "md.initial.melt",
+               .type = ValueType::kFloat,
+               .description = "collisions per particle of the elastic melting before an "
+                              "equilibrated start",
+               .default_toml = "10.0",
+               .min = 0.0,
+               .min_exclusive = true,
+               .when = {md, {"md.initial.kind", {"equilibrated"}}}});
   k.push_back(
       {.path = "md.initial.amplitude",
        .type = ValueType::kFloat,

@@ -807,6 +807,38 @@ std::vector<Disk> initial_disks(std::size_t n, double box_side, double sigma, do
   return d;
 }
 
+std::vector<Disk> equilibrated_disks(const std::vector<Disk>& lattice, double box_side,
+                                     double sigma, double T0, double mass,
+                                     double collisions_per_particle) {
+  const physics::ElasticModel elastic;
+  Engine e(box_side, sigma, mass, elastic, lattice);
+  e.run(static_cast<std::uint64_t>(std::llround(collisions_per_particle * lattice.size() / 2.0)));
+  e.synchronise();
+  std::vector<Disk> d = e.disks();
+  const double s = e.velocity_scale();
+  double px = 0, py = 0;
+  for (auto& k : d) {
+    k.ux *= s;
+    k.uy *= s;
+    k.t = 0;
+    px += k.ux;
+    py += k.uy;
+  }
+  const auto n = static_cast<double>(d.size());
+  double u2 = 0;
+  for (auto& k : d) {
+    k.ux -= px / n;
+    k.uy -= py / n;
+    u2 += k.ux * k.ux + k.uy * k.uy;
+  }
+  const double f = std::sqrt(T0 / (0.5 * mass * u2 / n));  // (1/2N) sum m v^2 = T0 exactly
+  for (auto& k : d) {
+    k.ux *= f;
+    k.uy *= f;
+  }
+  return d;
+}
+
 namespace {
 // Adds speed sin(k x) to the velocity component `u` of every disk and removes the momentum
 // its sampling on the disks leaves (the flows of add_velocity_wave and add_heat_wave).

@@ -503,3 +503,32 @@ TEST_CASE("md elastic gas: Green-Kubo heat conductivity from the heat moment aga
   CHECK_THAT(running, WithinRel(sonine, 0.15));
   CHECK(running > 1.6 / g2);
 }
+
+TEST_CASE("md equilibrated start: melted elastically, E = T0, no momentum, no overlaps, off the lattice",
+          "[md]") {
+  const Box b(2000);
+  const auto lattice = md::initial_disks(b.n, b.L, 1.0, 1.0, 1.0, 3);
+  const auto d = md::equilibrated_disks(lattice, b.L, 1.0, 1.0, 1.0, 10.0);
+  REQUIRE(d.size() == b.n);
+  double px = 0, py = 0, u2 = 0, moved = 0;
+  for (std::size_t k = 0; k < b.n; ++k) {
+    CHECK(d[k].t == 0.0);
+    px += d[k].ux;
+    py += d[k].uy;
+    u2 += d[k].ux * d[k].ux + d[k].uy * d[k].uy;
+    double dx = std::abs(d[k].x - lattice[k].x), dy = std::abs(d[k].y - lattice[k].y);
+    dx = std::min(dx, b.L - dx), dy = std::min(dy, b.L - dy);
+    moved += std::sqrt(dx * dx + dy * dy) / b.n;
+  }
+  CHECK_THAT(0.5 * u2 / b.n, WithinRel(1.0, 1e-14));  // E = T0 exactly
+  CHECK(std::abs(px) < 1e-12 * b.n);
+  CHECK(std::abs(py) < 1e-12 * b.n);
+  // 10 collisions per particle of mean free path l0 = 1.1 sigma: a disk has diffused away
+  // from its site by several sigma (a random walk of ~10 steps of l0: ~3.5 sigma).
+  CHECK(moved > 2.0);
+  const physics::ElasticModel elastic;
+  md::Engine e(b.L, 1.0, 1.0, elastic, d);
+  CHECK(e.min_separation() > 1.0 - 1e-9);
+  CHECK(e.physical_time() == 0.0);
+  CHECK(e.stats().collisions == 0);
+}

@@ -276,6 +276,12 @@ std::vector<Disk> initial_disks(std::size_t n, double box_side, double sigma, do
 // L / side > sigma) below phi = (pi / 4) (sqrt n / side)^2.
 std::size_t initial_lattice_side(std::size_t n);
 double initial_lattice_phi_limit(std::size_t n);
+// md.initial.kind = "equilibrated": the disks melted by `collisions_per_particle` elastic
+// collisions per particle, then their momentum removed and their velocities scaled to
+// E = T0 exactly; positions at one time, each disk's own time 0 (the clock starts there).
+std::vector<Disk> equilibrated_disks(const std::vector<Disk>& lattice, double box_side,
+                                     double sigma, double T0, double mass,
+                                     double collisions_per_particle);
 // md.initial.kind = "shear_mode" / "longitudinal_mode": adds the flow
 // u_y (shear) or u_x (longitudinal) = amplitude v_T sin(2 pi l x / L), v_T = sqrt(2 T0 / m),
 // to such a state (hydro's starts of those names, physics.md s.6), and removes the momentum
