@@ -35,7 +35,10 @@ hydro::Limiter limiter_of(const std::string& s) {
 using io::get, io::get_vec, io::get_string, io::put, io::put_vec, io::put_string;
 
 // Format 3 adds the coarse-grained density variance to the series rows and the milestones.
-constexpr char kMagic[8] = {'V', 'G', 'H', 'D', 'C', 'K', 'P', '3'};
+// Format 4 adds the modes' signed parts to format 3, which is still read (NaN parts); format
+// 2 is refused.
+constexpr char kMagic[8] = {'V', 'G', 'H', 'D', 'C', 'K', 'P', '4'};
+constexpr char kMagicFormat3[8] = {'V', 'G', 'H', 'D', 'C', 'K', 'P', '3'};
 constexpr char kMagicFormat2[8] = {'V', 'G', 'H', 'D', 'C', 'K', 'P', '2'};
 
 // The keys in which a resumed hydro run may differ from its checkpoint's case: it is then
@@ -68,17 +71,24 @@ constexpr double hydro::Diagnostics::*kRowFields[] = {&hydro::Diagnostics::tau,
                                                       &hydro::Diagnostics::density_variance_cg,
                                                       &hydro::Diagnostics::mean_theta};
 
-// ModeAmplitudes is {int, 4 bytes of padding, 3 doubles}. Written field by field, the
+// ModeAmplitudes is {int, 4 bytes of padding, 9 doubles}. Written field by field, the
 // padding as zeros: written whole, the vector put 4 uninitialised bytes per mode into the
-// file (tools/memcheck.sh). Read back whole by get_vec: the layout is the same as before.
-static_assert(sizeof(hydro::ModeAmplitudes) == 32 && offsetof(hydro::ModeAmplitudes, rho) == 8 &&
+// file (tools/memcheck.sh). Read back whole by get_vec: the layout is the same. Format 3's
+// modes are {int, padding, 3 doubles}: read as such, the signed parts NaN.
+static_assert(sizeof(hydro::ModeAmplitudes) == 80 && offsetof(hydro::ModeAmplitudes, rho) == 8 &&
               sizeof(hydro::ModeAmplitudes::index) == 4);
 void put_modes(std::ostream& o, const std::vector<hydro::ModeAmplitudes>& modes) {
   put<std::uint64_t>(o, modes.size());
   for (const auto& m : modes)
     put<std::int32_t>(o, m.index), put<std::int32_t>(o, 0), put(o, m.rho), put(o, m.w_par),
-        put(o, m.w_perp);
+        put(o, m.w_perp), put(o, m.rho_cos), put(o, m.rho_sin), put(o, m.w_par_cos),
+        put(o, m.w_par_sin), put(o, m.w_perp_cos), put(o, m.w_perp_sin);
 }
+struct ModeAmplitudesFormat3 {
+  int index;
+  double rho, w_par, w_perp;
+};
+static_assert(sizeof(ModeAmplitudesFormat3) == 32);
 
 void put_diagnostics(std::ostream& o, const hydro::Diagnostics& d) {
   for (auto field : kRowFields) put(o, d.*field);
@@ -86,10 +96,18 @@ void put_diagnostics(std::ostream& o, const hydro::Diagnostics& d) {
   put_modes(o, d.modes);
 }
 
-void get_diagnostics(std::istream& i, hydro::Diagnostics& d) {
+void get_diagnostics(std::istream& i, hydro::Diagnostics& d, bool format3) {
   for (auto field : kRowFields) get(i, d.*field);
   get(i, d.finite);
-  get_vec(i, d.modes);
+  if (!format3) {
+    get_vec(i, d.modes);
+    return;
+  }
+  std::vector<ModeAmplitudesFormat3> old;
+  get_vec(i, old);
+  d.modes.clear();
+  for (const auto& m : old)
+    d.modes.push_back({m.index, m.rho, m.w_par, m.w_perp, NAN, NAN, NAN, NAN, NAN, NAN});
 }
 
 }  // namespace
@@ -119,9 +137,14 @@ hydro::RunCheckpoint read_hydro_checkpoint(const std::filesystem::path& dir,
                                            const cases::CaseDocument& c,
                                            std::optional<cases::CaseDocument>* extends) {
   const auto file = dir / "checkpoint.bin";
-  bool format2 = false;
+  // Which older format, if any: the last byte of the magic word.
+  char word[8] = {};
+  std::ifstream(file, std::ios::binary).read(word, 8);
+  const char* older = word[7] == '2' ? kMagicFormat2 : kMagicFormat3;
+  bool is_older = false;
   std::ifstream i =
-      open_checkpoint(file, kMagic, "hydro", c, kExtensionKeys, extends, kMagicFormat2, &format2);
+      open_checkpoint(file, kMagic, "hydro", c, kExtensionKeys, extends, older, &is_older);
+  const bool format2 = is_older && older == kMagicFormat2, format3 = is_older && !format2;
   if (format2)
     throw cases::CaseError({{file.string(), "",
                              "a hydro checkpoint of format 2, written before the coarse-grained "
@@ -144,7 +167,7 @@ hydro::RunCheckpoint read_hydro_checkpoint(const std::filesystem::path& dir,
   get_vec(i, k.stepper.history);
   n = io::get_count(i, sizeof(kRowFields) / sizeof(kRowFields[0]) * sizeof(double));
   k.series.resize(n);
-  for (auto& d : k.series) get_diagnostics(i, d);
+  for (auto& d : k.series) get_diagnostics(i, d, format3);
   n = io::get_count(i, 6 * sizeof(double));
   k.snapshots.resize(n);
   for (auto& sn : k.snapshots) {
@@ -539,6 +562,19 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
         h5.write("/series/rho_k", rho, s.size(), nm);
         h5.write("/series/w_par", wpar, s.size(), nm);
         h5.write("/series/w_perp", wperp, s.size(), nm);
+        // The signed parts (diagnostics.hpp): f = a cos(k x) + b sin(k x).
+        for (auto [name, part] :
+             {std::pair{"rho_k_cos", &hydro::ModeAmplitudes::rho_cos},
+              {"rho_k_sin", &hydro::ModeAmplitudes::rho_sin},
+              {"w_par_cos", &hydro::ModeAmplitudes::w_par_cos},
+              {"w_par_sin", &hydro::ModeAmplitudes::w_par_sin},
+              {"w_perp_cos", &hydro::ModeAmplitudes::w_perp_cos},
+              {"w_perp_sin", &hydro::ModeAmplitudes::w_perp_sin}}) {
+          std::vector<double> v;
+          for (const auto& d : s)
+            for (const auto& m : d.modes) v.push_back(m.*part);
+          h5.write(std::string("/series/") + name, v, s.size(), nm);
+        }
       }
       h5.create_group("/snapshots");
       for (std::size_t q = 0; q < r.snapshots.size(); ++q) {

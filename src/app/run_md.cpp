@@ -31,6 +31,9 @@ struct Row {
   // a format 3 or 4 checkpoint)
   double density_variance_cg;
   std::vector<double> rho, wpar, wperp;
+  // per mode the signed parts a, b of f = a cos(k x) + b sin(k x): rho_k, w_par, w_perp's
+  // (6 numbers a mode; NaN in rows of a checkpoint of format 5 or older)
+  std::vector<double> signed_parts;
 };
 
 struct SnapshotData {
@@ -123,9 +126,11 @@ struct RunnerState {
 const std::vector<std::string> kExtensionKeys = {"md.end.value", "md.checkpoint_interval",
                                                  "output.snapshots"};
 
-// Format 4 adds wall_seconds to format 3, format 5 the rows' density_variance_cg; both older
-// ones are still read (0 s before the resume, NaN variances).
-constexpr char kMagic[8] = {'V', 'G', 'M', 'D', 'C', 'K', 'P', '5'};
+// Format 4 adds wall_seconds to format 3, format 5 the rows' density_variance_cg, format 6
+// the modes' signed parts; the older ones are still read (0 s before the resume, NaN
+// variances and signed parts).
+constexpr char kMagic[8] = {'V', 'G', 'M', 'D', 'C', 'K', 'P', '6'};
+constexpr char kMagicFormat5[8] = {'V', 'G', 'M', 'D', 'C', 'K', 'P', '5'};
 constexpr char kMagicFormat4[8] = {'V', 'G', 'M', 'D', 'C', 'K', 'P', '4'};
 constexpr char kMagicFormat3[8] = {'V', 'G', 'M', 'D', 'C', 'K', 'P', '3'};
 
@@ -147,6 +152,7 @@ void write_checkpoint(const io::OutputDir& od, const std::string& case_text,
       put(o, row.hcs_time), put(o, row.pressure), put(o, row.kurtosis), put(o, row.px),
           put(o, row.py), put(o, row.flow_energy), put(o, row.density_variance_cg);
       put_vec(o, row.rho), put_vec(o, row.wpar), put_vec(o, row.wperp);
+      put_vec(o, row.signed_parts);
     }
     put<std::uint64_t>(o, r.snapshots.size());
     for (const auto& s : r.snapshots) {
@@ -239,11 +245,14 @@ void read_checkpoint(const std::filesystem::path& file, const cases::CaseDocumen
   // Which older format, if any: the last byte of the magic word.
   char word[8] = {};
   std::ifstream(file, std::ios::binary).read(word, 8);
-  const char* older = word[7] == '3' ? kMagicFormat3 : kMagicFormat4;
+  const char* older = word[7] == '3'   ? kMagicFormat3
+                      : word[7] == '4' ? kMagicFormat4
+                                       : kMagicFormat5;
   bool is_older = false;
   std::ifstream i =
       open_checkpoint(file, kMagic, "md", c, kExtensionKeys, extends, older, &is_older);
-  const bool format3 = is_older && older == kMagicFormat3;
+  const int format = is_older ? older[7] - '0' : 6;
+  const bool format3 = format == 3;
   get_vec(i, e.disks);
   get_vec(i, e.counts);
   get(i, e.scale), get(i, e.time_before), get(i, e.energy_ref), get(i, e.stats);
@@ -259,8 +268,12 @@ void read_checkpoint(const std::filesystem::path& file, const cases::CaseDocumen
     get(i, row.hcs_time), get(i, row.pressure), get(i, row.kurtosis), get(i, row.px),
         get(i, row.py), get(i, row.flow_energy);
     row.density_variance_cg = NAN;
-    if (!is_older) get(i, row.density_variance_cg);
+    if (format >= 5) get(i, row.density_variance_cg);
     get_vec(i, row.rho), get_vec(i, row.wpar), get_vec(i, row.wperp);
+    if (format >= 6)
+      get_vec(i, row.signed_parts);
+    else
+      row.signed_parts.assign(6 * row.rho.size(), NAN);
   }
   n = io::get_count(i, 10 * sizeof(double));
   r.snapshots.resize(n);
@@ -481,6 +494,9 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
         wx += s * d.ux / vt * ph;
         wy += s * d.uy / vt * ph;
       }
+      // sum e^{-i k x} = sum cos(k x) - i sum sin(k x): cos part 2 re / N, sin part -2 im / N.
+      for (const auto& z : {r, wx, wy})
+        row.signed_parts.insert(row.signed_parts.end(), {2.0 * z.real() / n, -2.0 * z.imag() / n});
       row.rho.push_back(2.0 * std::abs(r) / n);
       row.wpar.push_back(2.0 * std::abs(wx) / n);
       row.wperp.push_back(2.0 * std::abs(wy) / n);
@@ -659,6 +675,15 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
         h5.write("/series/rho_k", rho, rs.rows.size(), modes.size());
         h5.write("/series/w_par", wpar, rs.rows.size(), modes.size());
         h5.write("/series/w_perp", wperp, rs.rows.size(), modes.size());
+        // The signed parts: f = a cos(k x) + b sin(k x), as hydro's.
+        const char* names[] = {"rho_k_cos", "rho_k_sin", "w_par_cos",
+                               "w_par_sin", "w_perp_cos", "w_perp_sin"};
+        for (std::size_t q = 0; q < 6; ++q) {
+          std::vector<double> v;
+          for (const auto& r : rs.rows)
+            for (std::size_t m = 0; m < modes.size(); ++m) v.push_back(r.signed_parts[6 * m + q]);
+          h5.write(std::string("/series/") + names[q], v, rs.rows.size(), modes.size());
+        }
       }
       if (heat_interval > 0) {
         // Sample k at time t0 + k interval; t0 = 0 (the run's start: G = 0 there).

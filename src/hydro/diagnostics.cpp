@@ -166,9 +166,12 @@ Diagnostics diagnose(const RightHandSide& rhs, double tau, const std::vector<dou
   rhs.sum(parts);
   for (std::size_t m = 0; m < mode_indices.size(); ++m) {
     const double* p = parts.data() + 6 * m;
+    // sum f e^{-i k x} = sum f cos(k x) - i sum f sin(k x): cos part 2 re / N, sin part -2 im / N.
     d.modes.push_back({mode_indices[m], 2.0 * std::abs(std::complex<double>(p[0], p[1])) / cells,
                        2.0 * std::abs(std::complex<double>(p[2], p[3])) / cells,
-                       2.0 * std::abs(std::complex<double>(p[4], p[5])) / cells});
+                       2.0 * std::abs(std::complex<double>(p[4], p[5])) / cells,
+                       2.0 * p[0] / cells, -2.0 * p[1] / cells, 2.0 * p[2] / cells,
+                       -2.0 * p[3] / cells, 2.0 * p[4] / cells, -2.0 * p[5] / cells});
   }
   return d;
 }

@@ -104,7 +104,10 @@ TEST_CASE("hydro run continued from its checkpoint repeats the uninterrupted run
       CHECK(a.energy_hcs == b.energy_hcs);
       CHECK(a.density_variance == b.density_variance);
       REQUIRE(a.modes.size() == b.modes.size());
-      for (std::size_t m = 0; m < a.modes.size(); ++m) CHECK(a.modes[m].rho == b.modes[m].rho);
+      for (std::size_t m = 0; m < a.modes.size(); ++m) {
+        CHECK(a.modes[m].rho == b.modes[m].rho);
+        CHECK(a.modes[m].w_par_sin == b.modes[m].w_par_sin);  // the signed parts too
+      }
     }
     REQUIRE(p.rest.snapshots.size() == 3);
     for (std::size_t q = 0; q < 3; ++q) {

@@ -319,3 +319,25 @@ TEST_CASE("md TC model: collapse prevented, resumed runs repeat it exactly; with
   fs::remove_all(a);
   fs::remove_all(b);
 }
+
+TEST_CASE("md series: the modes' signed parts follow a shear wave's sine, the amplitude their norm",
+          "[md]") {
+  const fs::path a = fs::temp_directory_path() / "viscogas-test-md-signed";
+  fs::remove_all(a);
+  // u_y = 0.5 v_T sin(k x) at the wave index of the case (md-shear-wave.toml).
+  const auto c = cases::load_case("md-shear-wave", {"md.end.value=2.0"});
+  app::run_case(c, {a, false, true, "test"});
+  const auto idx = read_series(a / "results.h5", "mode_index");
+  const auto sin_part = read_series(a / "results.h5", "w_perp_sin");
+  const auto cos_part = read_series(a / "results.h5", "w_perp_cos");
+  const auto amp = read_series(a / "results.h5", "w_perp");
+  const auto wave = static_cast<double>(c.get_int("md.initial.mode_index"));
+  for (std::size_t m = 0; m < idx.size(); ++m) {
+    CHECK(std::hypot(sin_part[m], cos_part[m]) == Approx(amp[m]).epsilon(1e-12));
+    if (idx[m] == wave) {
+      CHECK(sin_part[m] > 0.4);               // the wave, as a sine
+      CHECK(std::abs(cos_part[m]) < 0.02);  // thermal noise only (~1/sqrt(N))
+    }
+  }
+  fs::remove_all(a);
+}

@@ -131,5 +131,26 @@ refused hd-empty "checkpoint"
   --set 'output.snapshots=[]' || { echo "FAIL: the md checkpoint does not resume"; fail=1; }
 "$bin" run hd-quick --quiet --resume "$tmp/hd" --set hydro.nx=16 --set hydro.ny=16 \
   --set hydro.end.value=25.0 --set 'output.snapshots=[]' || { echo "FAIL: the hydro checkpoint does not resume"; fail=1; }
+# Checkpoints of the previous formats (md 5, hydro 3: tests/data/old-checkpoints/, written by
+# the build before the modes' signed parts) are continued: the rows before the resume have
+# NaN signed parts, the rows after it numbers.
+here="$(cd "$(dirname "$0")" && pwd)"
+for old in md-format5 hydro-format3; do
+  cp -r "$here/../data/old-checkpoints/$old" "$tmp/$old"
+  if [ "$old" = md-format5 ]; then
+    args=(md-quick --set gas.N=400 --set md.end.value=14.0 --set 'output.snapshots=[]')
+  else
+    args=(hd-quick --set hydro.nx=16 --set hydro.ny=16 --set hydro.end.value=30.0 --set 'output.snapshots=[]')
+  fi
+  if ! "$bin" run "${args[@]}" --quiet --resume "$tmp/$old" > "$tmp/out" 2>&1; then
+    echo "FAIL: the $old checkpoint is not continued"; cat "$tmp/out"; fail=1; continue
+  fi
+  /usr/bin/python3 - "$tmp/$old/results.h5" <<'PY' || { echo "FAIL: $old: signed parts"; fail=1; }
+import sys, h5py, numpy as np
+s = h5py.File(sys.argv[1], "r")["series"]
+a = s["rho_k_cos"][:, 0]
+assert np.isnan(a[0]) and np.all(np.isfinite(a[-2:])), a
+PY
+done
 [ "$fail" -eq 0 ] && echo "checkpoints: ok, $refusals damaged ones refused${under:+ under valgrind}"
 exit $fail

@@ -72,7 +72,13 @@ TEST_CASE("hydro shear mode follows the closed form of the linear theory (paper 
     for (const auto& d : r.series) {
       const double ref = linear::shear_closed_form(c, k, d.tau, amp);
       worst = std::max(worst, std::abs(d.modes[0].w_perp - ref) / ref);
+      // The signed parts: w_y = A(tau) sin(k x) stays a sine, its amplitude the norm of both.
+      const auto& m = d.modes[0];
+      CHECK(m.w_perp_sin > 0.0);
+      CHECK(std::abs(m.w_perp_cos) < 1e-12 * amp);
+      CHECK_THAT(std::hypot(m.w_perp_cos, m.w_perp_sin), WithinRel(m.w_perp, 1e-12));
     }
+    CHECK_THAT(r.series.front().modes[0].w_perp_sin, WithinRel(amp, 1e-12));
     err.push_back(worst);
   }
   INFO("max relative deviation for nx = 32, 64, 128: " << err[0] << ", " << err[1] << ", "

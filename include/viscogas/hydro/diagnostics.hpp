@@ -5,7 +5,9 @@
 //   mass = sum nu hx hy (reduced); momentum = (v_h/v_h(0)) sum p hx hy, the physical momentum
 //   in units of n_h v_T(T0) (l0/2)^2 (constant in exact arithmetic whatever T_h does).
 //   Fourier amplitude of field f for wave index (l, 0): 2 |(1/N) sum f e^{-i k x}|, so that
-//   f = A sin(k x) gives A. w_perp = w_y and w_par = w_x for wave vectors along x.
+//   f = A sin(k x) gives A. w_perp = w_y and w_par = w_x for wave vectors along x. The
+//   signed parts: f = a cos(k x) + b sin(k x) gives cos = a and sin = b, i.e.
+//   a = (2/N) sum f cos(k x), b = (2/N) sum f sin(k x), and the amplitude is |(a, b)|.
 //   density_variance_cg: var(nu) over the b x b boxes of a CoarseGrain (below), the cluster
 //   measure at a physical scale (the milestones, simulation.hpp); var(nu) over cells if none.
 
@@ -18,7 +20,8 @@ namespace viscogas::hydro {
 
 struct ModeAmplitudes {
   int index;
-  double rho, w_par, w_perp;
+  double rho, w_par, w_perp;  // amplitudes, 2 |f_k|
+  double rho_cos, rho_sin, w_par_cos, w_par_sin, w_perp_cos, w_perp_sin;  // signed parts
 };
 
 // Coarse-graining of nu to b x b equal square boxes of the periodic box
