@@ -64,6 +64,10 @@ add_test(NAME "cli: XDMF files match their HDF5 and open in ParaView in the x-y 
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_xdmf.sh $<TARGET_FILE:viscogas>)
 set_tests_properties("cli: XDMF files match their HDF5 and open in ParaView in the x-y plane (skipped without pvpython)"
                      PROPERTIES LABELS cli)
+add_test(NAME "cli: tools/report.py: Figs. 1-5, figures that exist, every number from a summary.json"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_report.sh $<TARGET_FILE:viscogas>)
+set_tests_properties("cli: tools/report.py: Figs. 1-5, figures that exist, every number from a summary.json"
+                     PROPERTIES LABELS cli)
 add_test(NAME "cli: tools/md_transport.py's fits recover a heat mode under a sound wave and a line in ln(1/k)"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_md_transport_fit.sh)
 set_tests_properties("cli: tools/md_transport.py's fits recover a heat mode under a sound wave and a line in ln(1/k)"

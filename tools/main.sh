@@ -2,7 +2,8 @@
 # The main job: installs what is missing, builds, and reproduces the paper's linear
 # analysis (Fig. 4 closed forms, k_par*), hydro results (Figs. 2 right, 3, 4, 5) and a
 # tenth-size MD run (Figs. 1, 2 left), with plots, and that MD run against hydro of the same
-# gas (hd-quick, docs/md-vs-hydro.md). About four minutes on one core.
+# gas (hd-quick, docs/md-vs-hydro.md), and writes out/report.html, the reproduction report.
+# About four minutes on one core.
 #   tools/main.sh [OUT_ROOT]      (default: out/)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -24,3 +25,6 @@ pngs=$(/usr/bin/python3 "$root/tools/plot_md.py" "$out/md-quick" | tr '\n' ' ')
 echo "md-quick: results in $out/md-quick/ (summary.json, results.h5), plots $pngs"
 /usr/bin/python3 "$root/tools/compare_md_hydro.py" "$out/md-quick" "$out/hd-quick" \
   --png "$out/compare-md-hydro.png" --json "$out/compare-md-hydro.json"
+# One page for all of it: Figs. 1-5, the paper's numbers beside ours, provenance.
+report=$(/usr/bin/python3 "$root/tools/report.py" "$out" --html "$out/report.html")
+echo "the reproduction report: $report"
