@@ -30,9 +30,15 @@ if command -v pvpython > /dev/null && command -v xvfb-run > /dev/null; then
   for spec in "$hd_box $tmp/hd/fields.xdmf:nu,theta,w:3" "$hd_box $tmp/hd/fields-time.xdmf:nu,w:3" \
               "$md_box $tmp/md/particles.xdmf:vx,vy,v:3" "$md_box $tmp/md/fields.xdmf:nu,T,w:3"; do
     read -r box file <<< "$spec"
-    # Debian's pvpython may abort in its GL teardown after the checks: the lines decide.
-    timeout 300 xvfb-run -a pvpython "$here/check_paraview.py" "$box" "$file" > "$tmp/pv" 2>&1
-    line=$(grep -E '^(ok|FAIL) ' "$tmp/pv")
+    # Debian's pvpython may abort in its GL teardown after the checks: the lines decide. It
+    # also aborted once before them under a loaded ctest -j2 (X or GL start-up): a run that
+    # printed no verdict is tried again, twice at most.
+    line=""
+    for try in 1 2 3; do
+      timeout 300 xvfb-run -a pvpython "$here/check_paraview.py" "$box" "$file" > "$tmp/pv" 2>&1
+      line=$(grep -E '^(ok|FAIL) ' "$tmp/pv")
+      [ -n "$line" ] && break
+    done
     if [[ "$line" == ok* ]] && [ -s "${file%%:*}.png" ]; then echo "paraview $line"
     else echo "FAIL paraview: $file"; tail -n 5 "$tmp/pv"; fail=1; fi
   done
