@@ -112,7 +112,8 @@ def number_rows(by_case):
          "E above the Haff law (Fig. 2)", ""),
         ("MD: E leaves the Haff law by 10% (C)", md,
          "milestones_collisions.hcs_energy_deviates_10pc", "end of the HCS in Fig. 2",
-         "md-quick: N = 1e4, a tenth of the paper's"),
+         "against the paper's first-order law; fig2-energy.png marks it against second-order "
+         "cooling (later); md-quick: N = 1e4, a tenth of the paper's"),
         ("MD: clusters form (C)", md, "milestones_collisions.clusters_form",
          "clusters in Fig. 1 at 800", "docs/md-vs-hydro.md"),
         ("MD: density variance peaks (C)", md, "milestones_collisions.density_variance_peak",
