@@ -11,11 +11,11 @@
 # over the CPU time it used (the bench's own rates count the stopped time too and are not
 # used), so B/A = CPU time of A / CPU time of B, per round and the median over the rounds.
 # The CPU time is the one the bench prints as "engine CPU seconds" (the measured engine
-# work alone); if either build is from before that line (twelfth session), for both the
+# work alone); if either build does not print that line, for both the
 # whole process's, checkpoint loading and the bench's memory probes included (a change
 # that speeds up the probes, such as huge pages from a malloc tunable, then looks
-# faster). A build against itself reads 0.99-1.02 on the process CPU time (tenth
-# session) and 1.003-1.010 on the engine's (twelfth; docs/md-performance-log.md). It does not check
+# faster). A build against itself reads 0.99-1.02 on the process CPU time and
+# 1.003-1.010 on the engine's (docs/md-performance-log.md). It does not check
 # trajectories: tools/md_compare.sh does.
 #
 # usage: tools/md_ab.sh [-r ROUNDS] [-s SLICE] [-k REPEAT] [-c CHECKPOINT_DIR | -n SIZES] BINARY_A BINARY_B

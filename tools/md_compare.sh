@@ -56,7 +56,7 @@ args=(bench md --quick)
 [ -n "$checkpoint" ] && args+=(--checkpoint "$checkpoint")
 for r in $(seq "$rounds"); do
   # A first in odd rounds, B first in even ones: the second binary of a round was measured
-  # up to 40% faster by order alone (docs/md-performance-log.md, sixth session).
+  # up to 40% faster by order alone (docs/md-performance-log.md).
   order="a b"
   [ $((r % 2)) -eq 0 ] && order="b a"
   for x in $order; do
@@ -65,7 +65,7 @@ for r in $(seq "$rounds"); do
     rates=$(awk '$1 ~ /^[0-9]+$/ {printf "%s ", $3}' <<<"$out")
     echo "$x $rates" >>"$work/rates"
     # The memory latency the run began with, where the build prints it (viscogas bench md
-    # does since the eighth session): tells a slow hour from a slow engine.
+    # does): tells a slow hour from a slow engine.
     mem=$(sed -n 's/^memory before: dependent loads //p' <<<"$out")
     echo "$x $rates${mem:+  (memory: $mem)}"
   done

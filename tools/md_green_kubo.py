@@ -27,8 +27,8 @@ a sound mode's pressure and velocity keep their phase). So
               + (c^2 / (2 A)) sum_q exp(-2 Gamma q^2 s)            (two sounds)
 (the angular factors 1/2 are exact per q in 2D, averaged over the two components; the heat mode
 with a sound, and a shear mode with a sound, oscillate and are left out), continuum limit
-[T c_p / (8 pi m (D_T + nu)) + c^2 / (16 pi Gamma)] / s. Until the twenty-third session the
-second line was left out as oscillating; at phi = 0.2 it is 2.2 times the first. The tail
+[T c_p / (8 pi m (D_T + nu)) + c^2 / (16 pi Gamma)] / s. The second line is not to be left
+out as oscillating: at phi = 0.2 it is 2.2 times the first. The tail
 diverges at large q (times shorter than a mean free time, where the hydrodynamic modes mean
 nothing), so the script compares differences: the rise of the md's running integral beyond
 tau_ref (--reference, in mean free times) against mode coupling's, and fits the factor alpha

@@ -51,9 +51,9 @@ boxes (same_index_pairs: there the pairs' sums near q ~ k cancel, the ln(1/k) an
 dephasing are left). Those sums are Markov (each pair's memory integrated as if the wave stood
 still); heat_wave_in_time follows kappa's pairs in time instead, for comparison with the md's
 heat density (tools/experiments/fit_density_waves.py heat_density).
-docs/md.md, "Why the md is above Enskog", derives both and compares (the twenty-third
-session added the sound pair's energy flux to kappa's tail: until then it was left out as
-oscillating; the twenty-fourth halved eta's sound pair, as kappa's, and added eta_wave_tail).
+docs/md.md, "Why the md is above Enskog", derives both and compares (kappa's tail includes
+the sound pair's energy flux; eta's sound pair is halved as kappa's is; eta_wave_tail
+adds the wave terms).
 """
 import argparse
 import json

@@ -684,7 +684,7 @@ RunStop Engine::run_events(std::uint64_t target, double t_max) {
     // Software pipeline: the disk of the likely next event is fetched while this one is
     // processed, and its cells once it has arrived (at N = 1e5 an event is mostly waiting for
     // memory, each step needing the one before): after this event's disks have moved, before
-    // their predictions (eleventh session: +1-2% in the vortex phase over asking for them at the
+    // their predictions (measured +1-2% in the vortex phase over asking for them at the
     // end of the event; before this event's own moves measured the same as after them).
     const int next = queue_.next_hint();
     if (next >= 0) __builtin_prefetch(&p_[next]);

@@ -360,7 +360,7 @@ TEST_CASE("md elastic gas: the heat mode decays at the dense Enskog heat conduct
   // N = 1e4, k = 2 pi 2 / L, A = 0.3: the signed projection 2/N sum cos(k x) (a < 0: dense
   // where cold) fitted from C = 5 until it has fallen by e, weighted by a^2. Over 64 seeds
   // tools/md_transport.py's straight line (through |rho_k|) gives 1.507, scatter 0.15, and its
-  // fit with the sound 1.527 +- 0.021 (1.02 x Enskog; 2026-12-17, the twenty-first session).
+  // fit with the sound 1.527 +- 0.021 (1.02 x Enskog; measured 2026-12-17).
   // The mean of four (statistical error ~5%) is asserted within 25% of Enskog, and above
   // 1.6 kappa0/g2: the two theories differ by 2.14x.
   const Box b(10000);

@@ -1,4 +1,4 @@
-// Research driver (twenty-second and twenty-third sessions; docs/md.md, "Green-Kubo" and
+// Research driver (docs/md.md, "Green-Kubo" and
 // "Self-diffusion"): the decay of density waves in the elastic md gas without the heat_mode
 // start, for comparison with the heat mode and Green-Kubo, and the disks' own mean squared
 // displacement, whose 2D tail tests the mode-coupling machinery on a quantity with a known

@@ -20,13 +20,13 @@ inline const std::vector<std::size_t> kBenchMdSizes{10000, 100000};
 int bench_md(bool quick, const std::string& checkpoint_dir = "", int repeat = 1,
              const std::vector<std::size_t>& sizes = {}, double phi = 0.2,
              const std::vector<double>& cell_widths = {});
-// The ceiling of a sector engine (docs/md-performance-log.md, sixteenth session): the homogeneous
+// The ceiling of a sector engine (docs/md-performance-log.md, "sector engine"): the homogeneous
 // gas of N disks (each of `sizes`, default 1e5) in one box, against `split` boxes of N / split
 // disks stepped in turns, each of `visits` collisions per box per turn; rates and their ratios.
 int bench_md_split(bool quick, int repeat, const std::vector<std::size_t>& sizes, int split,
                    const std::vector<std::uint64_t>& visits);
 // How far the absence of the disks in a strip 10 sigma wide reaches into the gas within
-// windows of 0.25-8 collisions per particle (docs/md-performance-log.md, sixteenth session): the
+// windows of 0.25-8 collisions per particle (docs/md-performance-log.md, "sector engine"): the
 // margin a sector engine's domains would need. From an md run's checkpoint, or the homogeneous
 // elastic gas of n disks.
 int bench_md_spread(const std::string& checkpoint_dir, std::size_t n);

@@ -149,7 +149,7 @@ inline int EventCalendar::top() {
       next_ = second;
       // The bucket kPrefetchAhead ahead becomes the hint's bucket some events from now (a
       // bucket holds about two): its first item's node, a random line at large n, is asked
-      // for now, so that earliest_ahead() finds it in the cache then (tenth session: +3% at
+      // for now, so that earliest_ahead() finds it in the cache then (measured +3% at
       // N = 1e5 in the vortex phase; 2 or 4 buckets ahead measured no better).
       const int ahead = head_[(current_ + kPrefetchAhead) & mask];
       if (ahead >= 0) __builtin_prefetch(&node_[ahead]);
