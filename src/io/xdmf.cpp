@@ -1,5 +1,6 @@
 #include <fmt/format.h>
 
+#include <tuple>
 #include <viscogas/io/xdmf.hpp>
 
 namespace viscogas::io {
@@ -15,6 +16,21 @@ std::string Xdmf::data_item(const std::string& group, const std::string& name,
       "<DataItem Dimensions=\"{}\" NumberType=\"Float\" Precision=\"8\" "
       "Format=\"HDF\">{}:{}/{}</DataItem>",
       dims, h5_, group, name);
+}
+
+// Scalar attributes (datasets of `dims`) and vectors (`dims` x 3) centred at `center`.
+std::string Xdmf::attributes(const std::string& center, const std::string& group,
+                             const std::string& dims, const std::vector<std::string>& scalars,
+                             const std::vector<std::string>& vectors) const {
+  std::string s;
+  for (const auto& [names, type, shape] :
+       {std::tuple{&scalars, "Scalar", dims}, std::tuple{&vectors, "Vector", dims + " 3"}})
+    for (const auto& name : *names)
+      s += fmt::format(
+          "    <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"{}\">\n     {}\n    "
+          "</Attribute>\n",
+          name, type, center, data_item(group, name, shape));
+  return s;
 }
 
 std::string Xdmf::grid_head(const std::string& name, double time, const Info& info) const {
@@ -38,17 +54,7 @@ void Xdmf::add_cells(const std::string& group, double time, const Info& info, in
       "     <DataItem Dimensions=\"3\" Format=\"XML\">{:.17g} {:.17g} {:.17g}</DataItem>\n"
       "    </Geometry>\n",
       dx, dy, dx);
-  const std::string dims = fmt::format("{} {}", ny, nx);
-  for (const auto& name : scalars)
-    s += fmt::format(
-        "    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Cell\">\n     {}\n    "
-        "</Attribute>\n",
-        name, data_item(group, name, dims));
-  for (const auto& v : vectors)
-    s += fmt::format(
-        "    <Attribute Name=\"{}\" AttributeType=\"Vector\" Center=\"Cell\">\n     {}\n    "
-        "</Attribute>\n",
-        v, data_item(group, v, dims + " 3"));
+  s += attributes("Cell", group, fmt::format("{} {}", ny, nx), scalars, vectors);
   grids_ += s + "   </Grid>\n";
 }
 
@@ -65,16 +71,7 @@ void Xdmf::add_points(const std::string& group, double time, const Info& info, s
       n, h5_, vertices);
   s += fmt::format("    <Geometry GeometryType=\"XYZ\">\n     {}\n    </Geometry>\n",
                    data_item(group, positions, dims + " 3"));
-  for (const auto& name : scalars)
-    s += fmt::format(
-        "    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Node\">\n     {}\n    "
-        "</Attribute>\n",
-        name, data_item(group, name, dims));
-  for (const auto& v : vectors)
-    s += fmt::format(
-        "    <Attribute Name=\"{}\" AttributeType=\"Vector\" Center=\"Node\">\n     {}\n    "
-        "</Attribute>\n",
-        v, data_item(group, v, dims + " 3"));
+  s += attributes("Node", group, dims, scalars, vectors);
   grids_ += s + "   </Grid>\n";
 }
 

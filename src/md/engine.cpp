@@ -773,6 +773,26 @@ double initial_lattice_phi_limit(std::size_t n) {
   return std::numbers::pi / 4.0 * ratio * ratio;
 }
 
+namespace {
+// The disks' velocities, whose sums are px and py, moved by -(px, py)/N (no momentum) and then
+// scaled to (1/2N) sum m v^2 = T0 exactly.
+void remove_momentum_set_energy(std::vector<Disk>& d, double px, double py, double T0,
+                                double mass) {
+  const auto n = static_cast<double>(d.size());
+  double u2 = 0;
+  for (auto& k : d) {
+    k.ux -= px / n;
+    k.uy -= py / n;
+    u2 += k.ux * k.ux + k.uy * k.uy;
+  }
+  const double f = std::sqrt(T0 / (0.5 * mass * u2 / n));
+  for (auto& k : d) {
+    k.ux *= f;
+    k.uy *= f;
+  }
+}
+}  // namespace
+
 std::vector<Disk> initial_disks(std::size_t n, double box_side, double sigma, double T0,
                                 double mass, std::uint64_t seed) {
   const std::size_t side = initial_lattice_side(n);
@@ -793,17 +813,7 @@ std::vector<Disk> initial_disks(std::size_t n, double box_side, double sigma, do
     px += d[k].ux;
     py += d[k].uy;
   }
-  double u2 = 0;
-  for (auto& k : d) {
-    k.ux -= px / n;
-    k.uy -= py / n;
-    u2 += k.ux * k.ux + k.uy * k.uy;
-  }
-  const double f = std::sqrt(T0 / (0.5 * mass * u2 / n));  // (1/2N) sum m v^2 = T0 exactly
-  for (auto& k : d) {
-    k.ux *= f;
-    k.uy *= f;
-  }
+  remove_momentum_set_energy(d, px, py, T0, mass);
   return d;
 }
 
@@ -824,18 +834,7 @@ std::vector<Disk> equilibrated_disks(const std::vector<Disk>& lattice, double bo
     px += k.ux;
     py += k.uy;
   }
-  const auto n = static_cast<double>(d.size());
-  double u2 = 0;
-  for (auto& k : d) {
-    k.ux -= px / n;
-    k.uy -= py / n;
-    u2 += k.ux * k.ux + k.uy * k.uy;
-  }
-  const double f = std::sqrt(T0 / (0.5 * mass * u2 / n));  // (1/2N) sum m v^2 = T0 exactly
-  for (auto& k : d) {
-    k.ux *= f;
-    k.uy *= f;
-  }
+  remove_momentum_set_energy(d, px, py, T0, mass);
   return d;
 }
 

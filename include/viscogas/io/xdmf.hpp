@@ -33,6 +33,9 @@ class Xdmf {
  private:
   std::string data_item(const std::string& group, const std::string& name,
                         const std::string& dims) const;
+  std::string attributes(const std::string& center, const std::string& group,
+                         const std::string& dims, const std::vector<std::string>& scalars,
+                         const std::vector<std::string>& vectors) const;
   std::string grid_head(const std::string& name, double time, const Info& info) const;
 
   std::string h5_, unit_, time_meaning_, grids_;
