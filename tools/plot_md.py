@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Plots of an md run (results.h5 in OUT_DIR):
 
-  fig1-snapshots.png   disk positions at the snapshot collision counts (paper Fig. 1)
+  fig1-snapshots.png   per snapshot (one column each, paper Fig. 1): the disks, and below them
+                       the density coarse-grained to boxes of ~10 sigma with the boxes' mean
+                       velocity as arrows (the vortices); axes in sigma
   fig2-energy.png      E/E0 against collisions per particle with the HCS law of the run's
                        collision model (paper Fig. 2 left); the end of the HCS, where E first
                        deviates from the law by more than 10%, is marked by a dashed line.
@@ -46,21 +48,41 @@ def main():
         L = float(f.attrs["box_side_sigma"])
         snaps = [f["snapshots"][k] for k in sorted(f["snapshots"])]
         if snaps:
-            cols = min(len(snaps), 3)
-            rows = (len(snaps) + cols - 1) // cols
-            fig, axes = plt.subplots(rows, cols, figsize=(3.3 * cols, 3.3 * rows), squeeze=False)
-            size = max(0.2, 2e4 / float(f.attrs["N"]))
-            for ax, g in zip(axes.flat, snaps):
-                ax.scatter(g["x"][:], g["y"][:], s=size, c="k", marker=".", linewidths=0)
-                ax.set_xlim(0, L)
-                ax.set_ylim(0, L)
-                ax.set_aspect("equal")
-                ax.set_xticks([])
-                ax.set_yticks([])
-                ax.set_title(f"C = {g.attrs['collisions']:.0f}", fontsize=9)
-            for ax in list(axes.flat)[len(snaps):]:
-                ax.axis("off")
-            fig.suptitle(f"{case}: disks (cf. paper Fig. 1)", fontsize=10)
+            n_disks = float(f.attrs["N"])
+            boxes = int(min(32, max(8, round(L / 10.0))))  # ~10 sigma, 8-32 per side
+            cols = len(snaps)
+            fig, axes = plt.subplots(2, cols, figsize=(3.0 * cols, 6.2), squeeze=False)
+            size = max(0.2, 2e4 / n_disks)
+            for q, g in enumerate(snaps):
+                x, y, vx, vy = g["x"][:], g["y"][:], g["vx"][:], g["vy"][:]
+                top, bottom = axes[0, q], axes[1, q]
+                top.scatter(x, y, s=size, c="k", marker=".", linewidths=0, rasterized=True)
+                top.set_title(f"C = {g.attrs['collisions']:.0f}", fontsize=9)
+                edges = np.linspace(0.0, L, boxes + 1)
+                count, _, _ = np.histogram2d(y, x, bins=(edges, edges))
+                px, _, _ = np.histogram2d(y, x, bins=(edges, edges), weights=vx)
+                py, _, _ = np.histogram2d(y, x, bins=(edges, edges), weights=vy)
+                nu = count / (n_disks / boxes**2)
+                im = bottom.imshow(nu, origin="lower", extent=(0, L, 0, L), cmap="viridis",
+                                   vmin=0.0, vmax=max(2.0, float(nu.max())))
+                with np.errstate(invalid="ignore", divide="ignore"):
+                    ux, uy = np.where(count > 0, px / count, 0.0), np.where(count > 0, py / count, 0.0)
+                rms = np.sqrt(np.mean(vx**2 + vy**2))
+                centres = 0.5 * (edges[1:] + edges[:-1])
+                bottom.quiver(centres, centres, ux / rms, uy / rms, color="w", scale=4.0,
+                              width=0.006)
+                bottom.set_title("density, mean velocity", fontsize=8)
+                for ax in (top, bottom):
+                    ax.set_xlim(0, L)
+                    ax.set_ylim(0, L)
+                    ax.set_aspect("equal")
+                    ax.tick_params(labelsize=7)
+                    ax.set_xlabel(r"$x/\sigma$", fontsize=8)
+                top.set_ylabel(r"$y/\sigma$", fontsize=8)
+                bottom.set_ylabel(r"$y/\sigma$", fontsize=8)
+            fig.colorbar(im, ax=list(axes[1]), shrink=0.8, label=r"$n/n_h$ (boxes of %.1f sigma)" % (L / boxes))
+            fig.suptitle(f"{case}: {n_disks:.0f} disks, box {L:.1f} sigma (cf. paper Fig. 1); "
+                         "arrows: box velocity / rms speed", fontsize=10)
             fig.savefig(out / "fig1-snapshots.png", dpi=130)
             made.append("fig1-snapshots.png")
             plt.close(fig)
