@@ -76,6 +76,14 @@ std::optional<BadValue> global_bad_value(const RightHandSide& rhs, const std::ve
                   value, f};
 }
 
+// "nu in [.., ..], Theta in [.., ..]": the extremes of a state's diagnostics, for the statuses.
+std::string extremes_text(const Diagnostics& d) {
+  char buf[120];
+  std::snprintf(buf, sizeof buf, "nu in [%.4g, %.4g], Theta in [%.4g, %.4g]", d.nu_min, d.nu_max,
+                d.theta_min, d.theta_max);
+  return buf;
+}
+
 // What a failed run's last finite state says of its packing phi_h nu_max, as the status's
 // first words: at or past the closure's limit, past hexagonal close packing, or nothing.
 std::string packing_cause(const Transport& t, double nu_max) {
@@ -111,11 +119,10 @@ std::string failure_report(const RightHandSide& rhs, const std::vector<double>& 
   std::snprintf(
       buf, sizeof buf,
       "%s: %s = %.6g in cell (%zu, %zu) in the step from tau = %.8g, C = %.8g to tau = "
-      "%.8g; the last finite state had nu in [%.4g, %.4g], Theta in [%.4g, %.4g]",
+      "%.8g; the last finite state had ",
       std::isfinite(bad->value) ? "non-positive density or temperature" : "non-finite state",
-      bad->field, bad->value, bad->cell % nx, bad->cell / nx, last.tau, last.collisions, tau,
-      last.nu_min, last.nu_max, last.theta_min, last.theta_max);
-  return "failed: " + packing_cause(rhs.transport(), last.nu_max) + buf;
+      bad->field, bad->value, bad->cell % nx, bad->cell / nx, last.tau, last.collisions, tau);
+  return "failed: " + packing_cause(rhs.transport(), last.nu_max) + buf + extremes_text(last);
 }
 
 // The cell of the largest nu (the first such in j nx + i order), global, and its nu: a
@@ -152,11 +159,10 @@ std::string packing_report(const RightHandSide& rhs, const std::vector<double>& 
   std::snprintf(buf, sizeof buf,
                 "failed: local packing past the model's limit: phi = %.6g (nu = %.6g) in cell "
                 "(%zu, %zu) at tau = %.8g, C = %.8g, at or past %.4g, the limit of "
-                "gas.pair_correlation = \"%s\"%s; nu in [%.4g, %.4g], Theta in [%.4g, %.4g]",
+                "gas.pair_correlation = \"%s\"%s; ",
                 nu * t.packing_fraction(), nu, cell % nx, cell / nx, d.tau, d.collisions,
-                t.packing_limit(), physics::pair_correlation_name(t.pair_correlation()), hint,
-                d.nu_min, d.nu_max, d.theta_min, d.theta_max);
-  return buf;
+                t.packing_limit(), physics::pair_correlation_name(t.pair_correlation()), hint);
+  return buf + extremes_text(d);
 }
 
 // The status of a run whose step fell below min_step_ratio x its first one: when, the step,
@@ -170,12 +176,11 @@ std::string stall_report(const RightHandSide& rhs, const std::vector<double>& y,
   std::snprintf(buf, sizeof buf,
                 "the time step collapsed: dtau = %.3g at tau = %.8g, C = %.8g, below "
                 "hydro.min_step_ratio = %.3g times the first step (%.3g); the densest cell "
-                "(%zu, %zu) has phi = %.6g (the limit of gas.pair_correlation = \"%s\" is %.4g), "
-                "nu in [%.4g, %.4g], Theta in [%.4g, %.4g]",
+                "(%zu, %zu) has phi = %.6g (the limit of gas.pair_correlation = \"%s\" is %.4g), ",
                 dtau, d.tau, d.collisions, ratio, first, cell % nx, cell / nx,
                 nu * t.packing_fraction(), physics::pair_correlation_name(t.pair_correlation()),
-                t.packing_limit(), d.nu_min, d.nu_max, d.theta_min, d.theta_max);
-  return "failed: " + packing_cause(t, d.nu_max) + buf;
+                t.packing_limit());
+  return "failed: " + packing_cause(t, d.nu_max) + buf + extremes_text(d);
 }
 
 // A stepper's history (time_steppers.hpp: two numbers, then whole states) between a rank's
@@ -335,15 +340,13 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
       }
       d = diagnose(rhs, tau, y, s.mode_indices, coarse);
       r.milestones.update(d);
-      if (d.nu_max >= nu_limit) {  // the packing guard: the state is finite, and kept
-        r.status = packing_report(rhs, y, d);
-        r.series.push_back(d);
-        keep(y, d);
-        failed = true;
-        break;
-      }
-      if (dtau < s.min_step_ratio * first_step && tau != tau_end) {  // stalled
-        r.status = stall_report(rhs, y, d, dtau, first_step, s.min_step_ratio);
+      // The packing guard, then the stall guard: the state is finite, and kept.
+      const std::string guard = d.nu_max >= nu_limit ? packing_report(rhs, y, d)
+                                : dtau < s.min_step_ratio * first_step && tau != tau_end
+                                    ? stall_report(rhs, y, d, dtau, first_step, s.min_step_ratio)
+                                    : std::string();
+      if (!guard.empty()) {
+        r.status = guard;
         r.series.push_back(d);
         keep(y, d);
         failed = true;

@@ -45,13 +45,13 @@ void Hdf5File::create_group(const std::string& path) {
 }
 
 void Hdf5File::write(const std::string& path, const std::vector<double>& data) {
-  write_dataset(path, data, {data.size()});
+  write_dataset(path, H5T_NATIVE_DOUBLE, data.data(), {data.size()});
 }
 
 void Hdf5File::write(const std::string& path, const std::vector<double>& data, std::size_t rows,
                      std::size_t cols) {
   if (rows * cols != data.size()) throw OutputError("HDF5: shape mismatch for " + path);
-  write_dataset(path, data, {rows, cols});
+  write_dataset(path, H5T_NATIVE_DOUBLE, data.data(), {rows, cols});
 }
 
 void Hdf5File::write_vectors(const std::string& path, const std::vector<double>& x,
@@ -66,35 +66,28 @@ void Hdf5File::write_vectors(const std::string& path, const std::vector<double>&
   }
   std::vector<hsize_t> dims(shape.begin(), shape.end());
   dims.push_back(3);
-  write_dataset(path, v, dims);
+  write_dataset(path, H5T_NATIVE_DOUBLE, v.data(), dims);
 }
 
 void Hdf5File::write_indices(const std::string& path, std::size_t n) {
   std::vector<long long> v(n);
   for (std::size_t k = 0; k < n; ++k) v[k] = static_cast<long long>(k);
-  const hsize_t dims[1] = {n};
-  Handle space{checked(H5Screate_simple(1, dims, nullptr), "dataspace"), H5Sclose};
-  Handle set{checked(H5Dcreate2(file_, path.c_str(), H5T_NATIVE_LLONG, space.id, H5P_DEFAULT,
-                                H5P_DEFAULT, H5P_DEFAULT),
-                     "dataset " + path),
-             H5Dclose};
-  if (n > 0)
-    check(H5Dwrite(set.id, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
-          "write " + path);
+  write_dataset(path, H5T_NATIVE_LLONG, v.data(), {n});
 }
 
-void Hdf5File::write_dataset(const std::string& path, const std::vector<double>& data,
+void Hdf5File::write_dataset(const std::string& path, hid_t type, const void* data,
                              const std::vector<hsize_t>& dims) {
   Handle space{
       checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), "dataspace"),
       H5Sclose};
-  Handle set{checked(H5Dcreate2(file_, path.c_str(), H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT,
-                                H5P_DEFAULT, H5P_DEFAULT),
+  Handle set{checked(H5Dcreate2(file_, path.c_str(), type, space.id, H5P_DEFAULT, H5P_DEFAULT,
+                                H5P_DEFAULT),
                      "dataset " + path),
              H5Dclose};
-  if (!data.empty())
-    check(H5Dwrite(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
-          "write " + path);
+  hsize_t values = 1;
+  for (auto d : dims) values *= d;
+  if (values > 0)
+    check(H5Dwrite(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + path);
 }
 
 void Hdf5File::attribute(const std::string& obj_path, const std::string& name, double value) {

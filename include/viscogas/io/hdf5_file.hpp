@@ -37,7 +37,8 @@ class Hdf5File {
   void close();
 
  private:
-  void write_dataset(const std::string& path, const std::vector<double>& data,
+  // A dataset of `type` (H5T_NATIVE_DOUBLE, ...) and shape dims from `data`, row-major.
+  void write_dataset(const std::string& path, hid_t type, const void* data,
                      const std::vector<hsize_t>& dims);
   hid_t file_ = -1;
   std::string name_;
