@@ -5,7 +5,8 @@
                      the run started from thermal fluctuations; axes in sigma
   fig2-energy.png    E/E0 against collisions per particle, with the modified Haff law
                      (paper Fig. 2 right), E/E_HCS (the departure from it) and the density
-                     variance (clusters form, dissolve)
+                     variance (clusters form, dissolve), if the run started from thermal
+                     fluctuations
   fig4-shear.png     reduced shear amplitude w_perp (l = 1) against tau, with the closed form
                      of the linear theory (paper Eq. 14, Fig. 4), if the run started as a shear mode
   fig5-modes.png     the signed w_par and rho_k of the recorded wave indices l (k = 2 pi l / L)
@@ -23,7 +24,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from results_h5 import open_run, text  # noqa: E402
+from results_h5 import open_run, snapshot_titles, text  # noqa: E402
 
 
 def main():
@@ -48,10 +49,10 @@ def main():
             rows = (n + cols - 1) // cols
             fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols, 3.0 * rows), squeeze=False)
             vmax = max(float(g["nu"][:].max()) for g in snaps)
-            for ax, g in zip(axes.flat, snaps):
+            for ax, g, title in zip(axes.flat, snaps, snapshot_titles(f, snaps)):
                 im = ax.imshow(g["nu"][:], origin="lower", cmap="viridis", vmin=0, vmax=vmax,
                                extent=(0, side, 0, side))
-                ax.set_title(f"C = {g.attrs['collisions']:.0f}", fontsize=9)
+                ax.set_title(title, fontsize=9)
                 ax.set_xlabel(r"$x/\sigma$", fontsize=8)
                 ax.set_ylabel(r"$y/\sigma$", fontsize=8)
                 ax.tick_params(labelsize=7)
@@ -63,28 +64,29 @@ def main():
             made.append("fig3-density.png")
             plt.close(fig)
 
-        e0 = s["E_over_E0"][:]
-        fig, (a1, a3, a2) = plt.subplots(1, 3, figsize=(14, 4))
-        mask = C > 0
-        a1.loglog(C[mask], e0[mask], label="hydro")
-        if model == "viscoelastic":
-            # Modified Haff law in collisions per particle: T/T0 = (1 + 4 q0 delta C / 5)^(-10).
-            a1.loglog(C[mask], (1 + 0.8 * q0 * delta * C[mask]) ** -10, "k-.", label="modified Haff law")
-        a1.set_xlabel("collisions per particle (average temperature)")
-        a1.set_ylabel(r"$E/E_0$")
-        a1.legend()
-        a3.semilogx(C[mask], s["E_over_E_HCS"][:][mask])
-        a3.axhline(1.0, color="k", lw=0.6, ls=":")
-        a3.set_xlabel("collisions per particle")
-        a3.set_ylabel(r"$E/E_{HCS}$ (1: the homogeneous cooling state)")
-        a2.semilogx(C[mask], s["density_variance"][:][mask])
-        a2.set_xlabel("collisions per particle")
-        a2.set_ylabel(r"var$(n/n_h)$")
-        fig.suptitle(f"{case}: energy (cf. paper Fig. 2, right) and density variance", fontsize=10)
-        fig.tight_layout()
-        fig.savefig(out / "fig2-energy.png", dpi=120)
-        made.append("fig2-energy.png")
-        plt.close(fig)
+        if thermal:  # the clustering gas of the paper's Fig. 2
+            e0 = s["E_over_E0"][:]
+            fig, (a1, a3, a2) = plt.subplots(1, 3, figsize=(14, 4))
+            mask = C > 0
+            a1.loglog(C[mask], e0[mask], label="hydro")
+            if model == "viscoelastic":
+                # Modified Haff law in collisions per particle: T/T0 = (1 + 4 q0 delta C / 5)^(-10).
+                a1.loglog(C[mask], (1 + 0.8 * q0 * delta * C[mask]) ** -10, "k-.", label="modified Haff law")
+            a1.set_xlabel("collisions per particle (average temperature)")
+            a1.set_ylabel(r"$E/E_0$")
+            a1.legend()
+            a3.semilogx(C[mask], s["E_over_E_HCS"][:][mask])
+            a3.axhline(1.0, color="k", lw=0.6, ls=":")
+            a3.set_xlabel("collisions per particle")
+            a3.set_ylabel(r"$E/E_{HCS}$ (1: the homogeneous cooling state)")
+            a2.semilogx(C[mask], s["density_variance"][:][mask])
+            a2.set_xlabel("collisions per particle")
+            a2.set_ylabel(r"var$(n/n_h)$")
+            fig.suptitle(f"{case}: energy (cf. paper Fig. 2, right) and density variance", fontsize=10)
+            fig.tight_layout()
+            fig.savefig(out / "fig2-energy.png", dpi=120)
+            made.append("fig2-energy.png")
+            plt.close(fig)
 
         if "mode_index" in s:
             idx = s["mode_index"][:].astype(int)

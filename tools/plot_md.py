@@ -3,7 +3,8 @@
 
   fig1-snapshots.png   per snapshot (one column each, paper Fig. 1): the disks, and below them
                        the density coarse-grained to boxes of ~10 sigma with the boxes' mean
-                       velocity as arrows (the vortices); axes in sigma
+                       velocity as arrows (the vortices); axes in sigma. A snapshot of the
+                       square-lattice start shows a corner of it, disks to scale
   fig2-energy.png      E/E0 against collisions per particle with the HCS law of the run's
                        collision model (paper Fig. 2 left); the end of the HCS, where E first
                        deviates from the law by more than 10%, is marked by a dashed line.
@@ -20,10 +21,11 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.collections import EllipseCollection  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from results_h5 import open_run, text  # noqa: E402
+from results_h5 import open_run, resolved_case, snapshot_titles, text  # noqa: E402
 
 
 def second_order(C, delta):
@@ -53,11 +55,24 @@ def main():
             cols = len(snaps)
             fig, axes = plt.subplots(2, cols, figsize=(3.0 * cols, 6.2), squeeze=False)
             size = max(0.2, 2e4 / n_disks)
+            # A snapshot of the square lattice start (C = 0) drawn whole aliases into a moire
+            # at this resolution: its top panel shows a corner, the disks to scale, instead.
+            lattice = resolved_case(f).get("md", {}).get("initial", {}).get("kind") == "lattice"
+            titles = snapshot_titles(f, snaps)
             for q, g in enumerate(snaps):
                 x, y, vx, vy = g["x"][:], g["y"][:], g["vx"][:], g["vy"][:]
                 top, bottom = axes[0, q], axes[1, q]
-                top.scatter(x, y, s=size, c="k", marker=".", linewidths=0, rasterized=True)
-                top.set_title(f"C = {g.attrs['collisions']:.0f}", fontsize=9)
+                corner = L if not (lattice and g.attrs["collisions"] == 0) else min(L, 20.0)
+                if corner < L:
+                    inside = (x < corner + 1) & (y < corner + 1)
+                    top.add_collection(EllipseCollection(
+                        np.ones(inside.sum()), np.ones(inside.sum()), np.zeros(inside.sum()),
+                        units="xy", offsets=np.column_stack([x[inside], y[inside]]),
+                        offset_transform=top.transData, facecolors="k"))
+                    titles[q] += f": the lattice, a {corner:.0f} sigma corner"
+                else:
+                    top.scatter(x, y, s=size, c="k", marker=".", linewidths=0, rasterized=True)
+                top.set_title(titles[q], fontsize=9)
                 edges = np.linspace(0.0, L, boxes + 1)
                 count, _, _ = np.histogram2d(y, x, bins=(edges, edges))
                 px, _, _ = np.histogram2d(y, x, bins=(edges, edges), weights=vx)
@@ -72,16 +87,16 @@ def main():
                 bottom.quiver(centres, centres, ux / rms, uy / rms, color="w", scale=4.0,
                               width=0.006)
                 bottom.set_title("density, mean velocity", fontsize=8)
-                for ax in (top, bottom):
-                    ax.set_xlim(0, L)
-                    ax.set_ylim(0, L)
+                for ax, side in ((top, corner), (bottom, L)):
+                    ax.set_xlim(0, side)
+                    ax.set_ylim(0, side)
                     ax.set_aspect("equal")
                     ax.tick_params(labelsize=7)
                     ax.set_xlabel(r"$x/\sigma$", fontsize=8)
                 top.set_ylabel(r"$y/\sigma$", fontsize=8)
                 bottom.set_ylabel(r"$y/\sigma$", fontsize=8)
             fig.colorbar(im, ax=list(axes[1]), shrink=0.8, label=r"$n/n_h$ (boxes of %.1f sigma)" % (L / boxes))
-            fig.suptitle(f"{case}: {n_disks:.0f} disks, box {L:.1f} sigma (cf. paper Fig. 1); "
+            fig.suptitle(f"{case}: {n_disks:.0f} disks, box {L:.1f} sigma (cf. paper Fig. 1)\n"
                          "arrows: box velocity / rms speed", fontsize=10)
             fig.savefig(out / "fig1-snapshots.png", dpi=130)
             made.append("fig1-snapshots.png")

@@ -134,24 +134,83 @@ def img(path):
             f'data-file="{html.escape(str(path))}">')
 
 
+def series(run_dir):
+    """The run's time series (results.h5 /series) as a dict of arrays, or None."""
+    try:
+        import h5py
+        import numpy as np
+        with h5py.File(run_dir / "results.h5", "r") as f:
+            return {k: np.asarray(v[:]) for k, v in f["series"].items()}
+    except (OSError, KeyError, ImportError):
+        return None
+
+
+def clusters_sentence(s, paper):
+    """When the run's clusters form, peak and dissolve, beside what the paper shows."""
+    m = s.get("milestones_collisions", {})
+    gone = m.get("clusters_dissolved")
+    end = get(s, "final.collisions") or get(s, "final.collisions_per_particle")
+    return (f"{s['case']}: clusters form at C = {fmt(m.get('clusters_form'))} and the "
+            f"coarse-grained density variance peaks at C = {fmt(m.get('density_variance_peak'))}; "
+            + (f"they are dissolved from C = {fmt(gone)}" if gone is not None
+               else f"they are not dissolved by the run's end, C = {fmt(end)}")
+            + f" (the paper: {paper})")
+
+
 def observed(fig, runs):
-    """A sentence on what the runs show for a figure, from their summaries."""
+    """Sentences on what the runs show for a figure, against what the paper shows: from
+    their summaries and, for the shear-mode figures, their time series."""
     words = []
     for r, s in runs:
         m = s.get("milestones_collisions", {})
-        if fig in ("Fig. 1", "Fig. 3") and m:
-            gone = m.get("clusters_dissolved")
-            words.append(f"{s['case']}: clusters form at C = {fmt(m.get('clusters_form'))}, the "
-                         f"density variance peaks at C = {fmt(m.get('density_variance_peak'))} "
-                         + (f"and the clusters are dissolved from C = {fmt(gone)}" if gone
-                            is not None else "and the clusters are not dissolved by the end"))
+        if fig == "Fig. 1" and m:
+            words.append(f"{s['N']:.0f} disks, a {1e5 / s['N']:.0f}th of the paper's; "
+                         + clusters_sentence(s, "clusters at 200, filaments at 800, "
+                                                "system-size bands at 7 500-20 000, a "
+                                                "homogeneous density at 70 000"))
+        if fig == "Fig. 3" and m:
+            words.append(clusters_sentence(s, "visible at 200, clear at 800, present at "
+                                              "20 000, gone at 70 000"))
         if fig == "Fig. 2" and m:
+            late = get(s, "final.E_over_E_HCS") or get(s, "final.E_over_E_HCS_collisions")
             words.append(f"{s['case']}: E leaves the Haff law by 10% at C = "
-                         f"{fmt(m.get('hcs_energy_deviates_10pc'))}")
+                         f"{fmt(m.get('hcs_energy_deviates_10pc'))}; at the end E is "
+                         f"{fmt(late)} times the law's value"
+                         + (", above it as in the paper" if late and late > 1 else
+                            ", not above it, unlike the paper"))
         if fig == "Fig. 4" and s["module"] == "linear":
             mode = (s.get("modes") or [{}])[0]
-            words.append(f"{s['case']}: k_perp* = {fmt(s.get('k_perp_star'))}; the closed form "
-                         f"and CVODE differ by at most {fmt(mode.get('max_relative_deviation'))}")
+            peak = mode.get("closed_form_maximum", {})
+            words.append(f"{s['case']}: k_perp* = {fmt(s.get('k_perp_star'))} (the paper's "
+                         f"sqrt(2 q0 delta)); the k = {fmt(mode.get('k'))} mode grows "
+                         f"{fmt(peak.get('w_max'))}-fold to its maximum at tau = "
+                         f"{fmt(peak.get('tau_star'))}; CVODE and the closed form differ by "
+                         f"at most {fmt(mode.get('max_relative_deviation'))}")
+        if fig in ("Fig. 4", "Fig. 5") and s["module"] == "hydro":
+            t = series(r)
+            if t is None or "w_perp" not in t or t["w_perp"].ndim != 2:
+                continue
+            if fig == "Fig. 4":
+                w = t["w_perp"][:, 0]
+                i = int(w.argmax())
+                words.append(f"{s['case']}: the shear mode (l = 1) "
+                             + (f"grows {w[i] / w[0]:.3g}-fold to its maximum at tau = "
+                                f"{t['tau'][i]:.4g}, then decays" if i > 0 else
+                                "decays from the start (k above k_perp*)")
+                             + f" to {w[-1] / w[0]:.3g} of its start at tau = "
+                               f"{t['tau'][-1]:.4g}")
+            else:
+                l = list(t["mode_index"])
+                if 2.0 in l:
+                    q = l.index(2.0)
+                    wp, rho = t["w_par"][:, q], t["rho_k"][:, q]
+                    words.append(f"{s['case']}: at twice the shear mode's wave number (l = 2) "
+                                 f"w_par reaches {wp.max():.3g} at tau = "
+                                 f"{t['tau'][wp.argmax()]:.4g} and the density mode rho_k "
+                                 f"{rho.max():.3g} at tau = {t['tau'][rho.argmax()]:.4g}, from "
+                                 f"zero at the start; at l = 1 both stay at round-off "
+                                 f"({t['rho_k'][:, l.index(1.0)].max():.1g})" if 1.0 in l else "")
+    words = [w for w in words if w]
     return "; ".join(words) + "." if words else ""
 
 

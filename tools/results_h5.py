@@ -29,3 +29,20 @@ def open_run(path, module, tool, plot_hint=False):
         hint = f": use tools/plot_{got}.py" if plot_hint else f", not {module}"
         sys.exit(f"{tool}: {h5path} holds a run of the {got} module{hint}")
     return f
+
+
+def resolved_case(f):
+    """The run's resolved case (the root attribute resolved_case) as a dict."""
+    import tomllib
+    return tomllib.loads(text(f.attrs["resolved_case"]))
+
+
+def snapshot_titles(f, snaps):
+    """A title per snapshot group in `snaps`: the value the case asked for, in its unit
+    (output.snapshots, output.snapshot_unit), e.g. "C = 7500", not the step or row it was
+    taken at (a little later)."""
+    out = resolved_case(f).get("output", {})
+    asked = out.get("snapshots", [])
+    symbol = {"collisions": "C", "tau": "tau", "time": "t"}[out.get("snapshot_unit", "collisions")]
+    return [f"{symbol} = {asked[q]:g}" if q < len(asked) else f"C = {g.attrs['collisions']:.0f}"
+            for q, g in enumerate(snaps)]

@@ -96,31 +96,34 @@ std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&ma
 }
 
 std::string check_extension(const cases::CaseDocument& c, const cases::CaseDocument& old,
-                            const std::string& end_key, const std::string& unit, double done,
-                            std::size_t taken, double at_collisions) {
+                            const std::string& end_key, const RunPosition& at, std::size_t taken) {
   std::vector<cases::Diagnostic> d;
-  const double end = c.get_float(end_key);
+  const std::string end_unit = c.get_string(c.get_string("module") + ".end.unit");
+  const double end = c.get_float(end_key), done = at.in(end_unit);
   if (end < done)
     d.push_back(c.problem(end_key, fmt::format("{} is before the checkpoint, at {} = {}: --resume "
                                                "can extend a run, not shorten it",
-                                               end, unit, done)));
+                                               end, cases::unit_symbol(end_unit), done)));
+  const std::string snap_unit = c.get_string("output.snapshot_unit");
+  const std::string sym = cases::unit_symbol(snap_unit);
+  const double snap_done = at.in(snap_unit);
   const auto was = old.get_float_array("output.snapshots");
   const auto now = c.get_float_array("output.snapshots");
   const auto k = static_cast<std::ptrdiff_t>(taken);
   if (static_cast<std::ptrdiff_t>(now.size()) < k ||
       !std::equal(was.begin(), was.begin() + k, now.begin())) {
     d.push_back(c.problem("output.snapshots",
-                          fmt::format("the checkpoint has taken the snapshots at C = [{}]: the "
+                          fmt::format("the checkpoint has taken the snapshots at {} = [{}]: the "
                                       "list must begin with them",
-                                      fmt::join(was.begin(), was.begin() + k, ", "))));
+                                      sym, fmt::join(was.begin(), was.begin() + k, ", "))));
   } else {
     const auto early =
-        std::find_if(now.begin() + k, now.end(), [&](double s) { return s <= at_collisions; });
+        std::find_if(now.begin() + k, now.end(), [&](double s) { return s <= snap_done; });
     if (early != now.end())
       d.push_back(c.problem("output.snapshots",
-                            fmt::format("C = {} is not after the checkpoint's C = {}: that "
+                            fmt::format("{} = {} is not after the checkpoint's {} = {}: that "
                                         "snapshot can no longer be taken",
-                                        *early, at_collisions)));
+                                        sym, *early, sym, snap_done)));
   }
   if (!d.empty()) throw cases::CaseError(d);
   std::vector<std::string> others = cases::differing_keys(old, c);
@@ -149,17 +152,20 @@ void save_checkpoint(const io::OutputDir& od, const char (&magic)[8], const std:
 }
 
 std::vector<double> snapshots_not_reached(const cases::CaseDocument& c, std::size_t taken,
-                                          const std::string& status, double final_collisions,
+                                          const std::string& status, const RunPosition& end,
                                           const RunOptions& opts) {
   const auto asked = c.get_float_array("output.snapshots");
   std::vector<double> missed(
       asked.begin() + static_cast<std::ptrdiff_t>(std::min(taken, asked.size())), asked.end());
+  const std::string unit = c.get_string("output.snapshot_unit");
+  const std::string sym = cases::unit_symbol(unit);
   if (!missed.empty() && status == "completed" && !opts.quiet)
     fmt::print(stderr,
-               "warning: {} {}: the run ended at C = {:.6g} collisions per particle, before the "
-               "snapshot{} at C = {} (output.snapshots); not taken\n",
-               c.get_string("module"), c.name(), final_collisions, missed.size() > 1 ? "s" : "",
-               fmt::join(missed, ", "));
+               "warning: {} {}: the run ended at {} = {:.6g}{}, before the snapshot{} at {} = {} "
+               "(output.snapshots); not taken\n",
+               c.get_string("module"), c.name(), sym, end.in(unit),
+               unit == "collisions" ? " collisions per particle" : "", missed.size() > 1 ? "s" : "",
+               sym, fmt::join(missed, ", "));
   return missed;
 }
 

@@ -288,13 +288,11 @@ HydroProblem::HydroProblem(const cases::CaseDocument& c, ProcessGrid ranks) {
     stepper.order = static_cast<int>(c.get_int("hydro.order"));
   }
   if (c.has("hydro.implicit_solver")) stepper.implicit_solver = c.get_string("hydro.implicit_solver");
-  const auto unit_name = c.get_string("hydro.end.unit");
-  settings.end_unit = unit_name == "collisions" ? hydro::EndUnit::kCollisions
-                      : unit_name == "tau"      ? hydro::EndUnit::kTau
-                                                : hydro::EndUnit::kTime;
+  settings.end_unit = hydro::run_unit(c.get_string("hydro.end.unit"));
   settings.end_value = c.get_float("hydro.end.value");
   settings.series_every = static_cast<int>(c.get_int("output.series_every"));
-  settings.snapshot_collisions = c.get_float_array("output.snapshots");
+  settings.snapshot_unit = hydro::run_unit(c.get_string("output.snapshot_unit"));
+  settings.snapshots = c.get_float_array("output.snapshots");
   for (auto m : c.get_int_array("output.modes"))
     settings.mode_indices.push_back(static_cast<int>(m));
   settings.max_steps = c.get_int("hydro.max_steps");
@@ -324,13 +322,11 @@ void run_hydro(const cases::CaseDocument& c, const RunOptions& opts, const io::O
   std::string change;  // what the extension changes, for the report on stderr
   if (extends) {
     const auto unit = c.get_string("hydro.end.unit");
-    const double at_collisions = from->y.back();  // the clock
-    const double done = unit == "collisions" ? at_collisions
-                        : unit == "tau"      ? from->tau
-                                             : p.rhs->frame().time(from->tau);
-    change = check_extension(c, *extends, "hydro.end.value",
-                             unit == "collisions" ? "C" : (unit == "tau" ? "tau" : "t"), done,
-                             from->snapshots.size(), at_collisions);
+    const RunPosition at{.collisions = from->y.back(),  // the clock
+                         .tau = from->tau,
+                         .time = p.rhs->frame().time(from->tau)};
+    const double done = at.in(unit);
+    change = check_extension(c, *extends, "hydro.end.value", at, from->snapshots.size());
     ext.from_end = extends->get_float("hydro.end.value");
     // An end in tau or time shortened the last step to land on it (which matters if the
     // run goes on); one in collisions did not (the run stops after the step that passes it).
@@ -506,10 +502,12 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
       {"clusters_dissolved", m.clusters_dissolved}};
   nlohmann::json snaps = nlohmann::json::array();
   for (const auto& sn : r.snapshots)
-    snaps.push_back({{"tau", sn.tau}, {"collisions", sn.collisions}});
+    snaps.push_back(
+        {{"tau", sn.tau}, {"collisions", sn.collisions}, {"time", p.frame->time(sn.tau)}});
   j["snapshots"] = snaps;
   j["snapshots_not_reached"] =
-      snapshots_not_reached(c, r.snapshots.size(), r.status, f.collisions, opts);
+      snapshots_not_reached(c, r.snapshots.size(), r.status,
+                            {.collisions = f.collisions, .tau = f.tau, .time = f.time}, opts);
 
   // summary.json goes first and comes back last: a run killed between the two leaves no
   // summary that contradicts results.h5 (a resumed run's old "interrupted" beside a new

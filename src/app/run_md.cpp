@@ -317,8 +317,9 @@ nlohmann::json resume_record(const cases::CaseDocument& c,
   const bool by_collisions = c.get_string("md.end.unit") == "collisions";
   const double old_end = extends->get_float("md.end.value");
   const double done = by_collisions ? at.collisions : at.time;
-  change = check_extension(c, *extends, "md.end.value", by_collisions ? "C" : "t", done,
-                           rs.snapshots.size(), at.collisions);
+  change = check_extension(c, *extends, "md.end.value",
+                           {.collisions = at.collisions, .tau = NAN, .time = at.time},
+                           rs.snapshots.size());
   // The run of c resynchronises where the old run did, except at the old end when that
   // cut a chunk of md.series_interval short (an end by time always does) and c goes on.
   const double q = old_end / c.get_float("md.series_interval");
@@ -376,6 +377,7 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
   const double interval = c.get_float("md.series_interval");
   const double ckpt_interval = c.get_float("md.checkpoint_interval");
   const auto snap_at = c.get_float_array("output.snapshots");
+  const bool snap_by_time = c.get_string("output.snapshot_unit") == "time";  // or collisions
   std::vector<int> modes;
   for (auto m : c.get_int_array("output.modes")) modes.push_back(static_cast<int>(m));
   const auto grid = c.get_int_array("output.fields_grid");
@@ -504,7 +506,8 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
     const double row_energy = row.energy;
     rs.rows.push_back(std::move(row));
     while (rs.snapshots.size() < snap_at.size() &&
-           e.collisions_per_particle() >= snap_at[rs.snapshots.size()]) {
+           (snap_by_time ? rs.rows.back().time : rs.rows.back().collisions) >=
+               snap_at[rs.snapshots.size()]) {
       SnapshotData sn{
           e.collisions_per_particle(), e.physical_time(), {}, {}, {}, {}, {}, {}, {}, {}};
       if (cg) {  // reduced velocity w = u / v_T as in hydro; T per particle
@@ -621,8 +624,9 @@ void run_md(const cases::CaseDocument& c, const RunOptions& opts, const io::Outp
   for (const auto& sn : rs.snapshots)
     snaps.push_back({{"collisions", sn.collisions}, {"time", sn.time}});
   j["snapshots"] = snaps;
-  j["snapshots_not_reached"] =
-      snapshots_not_reached(c, rs.snapshots.size(), status, e.collisions_per_particle(), opts);
+  j["snapshots_not_reached"] = snapshots_not_reached(
+      c, rs.snapshots.size(), status,
+      {.collisions = e.collisions_per_particle(), .tau = NAN, .time = e.physical_time()}, opts);
   j["wall_time_s"] = wall_before + wall;  // all parts of a resumed run
   j["wall_time_this_session_s"] = wall;
   if (!resumed.is_null()) j["resumed"] = resumed;

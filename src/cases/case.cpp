@@ -685,6 +685,10 @@ std::string CaseDocument::to_toml() const {
   return out;
 }
 
+std::string unit_symbol(const std::string& unit) {
+  return unit == "collisions" ? "C" : unit == "tau" ? "tau" : "t";
+}
+
 std::vector<std::string> differing_keys(const CaseDocument& a, const CaseDocument& b) {
   std::vector<std::string> keys;
   for (const auto& spec : case_schema().keys) {

@@ -262,9 +262,17 @@ void add_hydro_schema(Schema& s) {
                .when = {hydro}});
   k.push_back({.path = "output.snapshots",
                .type = ValueType::kFloatArray,
-               .description = "collisions per particle at which fields are saved (increasing)",
+               .description = "where fields are saved (increasing), in output.snapshot_unit; each "
+                              "at the first step (hydro) or series row (md) at or past it",
                .default_toml = "[]",
                .min = 0.0,
+               .when = {{"module", {"hydro", "md"}}}});
+  k.push_back({.path = "output.snapshot_unit",
+               .type = ValueType::kString,
+               .description = "unit of output.snapshots: collisions per particle, tau (hydro "
+                              "only) or physical time",
+               .default_toml = "\"collisions\"",
+               .choices = {"collisions", "tau", "time"},
                .when = {{"module", {"hydro", "md"}}}});
   k.push_back({.path = "output.coarse_grain",
                .type = ValueType::kFloat,
@@ -291,15 +299,20 @@ void add_hydro_schema(Schema& s) {
        .check = [](const CaseDocument& c, std::vector<Diagnostic>& d) {
          const auto snaps = c.get_float_array("output.snapshots");
          if (!std::is_sorted(snaps.begin(), snaps.end()))
-           d.push_back(c.problem("output.snapshots", "collision counts must increase"));
+           d.push_back(c.problem("output.snapshots", "the snapshots must increase"));
+         if (c.get_string("module") == "md" && c.get_string("output.snapshot_unit") == "tau")
+           d.push_back(c.problem("output.snapshot_unit",
+                                 "the md has no tau (the hydro's reference clock): give the "
+                                 "snapshots in \"collisions\" or \"time\""));
        }});
-  // A snapshot after an end in collisions is not an error (a run may be extended to it with
+  // A snapshot after an end in the same unit is not an error (a run may be extended to it with
   // --resume, docs/outputs.md), but it is said before the run, not only after it.
   s.advisories.push_back(
       {.when = {{"module", {"hydro", "md"}}},
        .note = [](const CaseDocument& c, std::vector<std::string>& notes) {
          const std::string end = c.get_string("module") + ".end";
-         if (c.get_string(end + ".unit") != "collisions") return;
+         const std::string unit = c.get_string(end + ".unit");
+         if (c.get_string("output.snapshot_unit") != unit) return;
          const double last = c.get_float(end + ".value");
          const auto snaps = c.get_float_array("output.snapshots");
          std::vector<double> after;
@@ -307,9 +320,10 @@ void add_hydro_schema(Schema& s) {
                       [&](double s) { return s > last; });
          if (!after.empty())
            notes.push_back(
-               fmt::format("output.snapshots: C = {} after the end ({}.value = {:g} collisions per "
-                           "particle); not taken unless the run is extended (--resume)",
-                           fmt::join(after, ", "), end, last));
+               fmt::format("output.snapshots: {} = {} after the end ({}.value = {:g} "
+                           "{}); not taken unless the run is extended (--resume)",
+                           unit_symbol(unit), fmt::join(after, ", "), end, last,
+                           unit == "collisions" ? "collisions per particle" : unit));
        }});
   s.cross_checks.push_back(
       {.when = {hydro, {"hydro.integrator", {"arkode_imex"}}},

@@ -46,6 +46,16 @@ std::optional<BadValue> first_bad_value(const StateLayout& L, const double* y) {
   return std::nullopt;
 }
 
+RunUnit run_unit(const std::string& name) {
+  return name == "collisions" ? RunUnit::kCollisions
+         : name == "tau"      ? RunUnit::kTau
+                              : RunUnit::kTime;
+}
+
+double in_unit(RunUnit u, const Diagnostics& d) {
+  return u == RunUnit::kCollisions ? d.collisions : u == RunUnit::kTau ? d.tau : d.time;
+}
+
 namespace {
 // A rank's cell k of its compact layout as the whole grid's cell number j nx + i.
 std::size_t global_cell(const RightHandSide& rhs, std::size_t k) {
@@ -244,24 +254,14 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
                         evaluations_before + rhs.evaluations(), wall()});
   };
   std::size_t next_snapshot = r.snapshots.size();  // snapshots are taken in order
-  auto progress_of = [&](const Diagnostics& d) {
-    switch (s.end_unit) {
-      case EndUnit::kCollisions:
-        return d.collisions / s.end_value;
-      case EndUnit::kTau:
-        return d.tau / s.end_value;
-      case EndUnit::kTime:
-        return d.time / s.end_value;
-    }
-    return 0.0;
-  };
-  auto take_snapshots = [&](double collisions) {
-    while (next_snapshot < s.snapshot_collisions.size() &&
-           collisions >= s.snapshot_collisions[next_snapshot]) {
+  auto progress_of = [&](const Diagnostics& d) { return in_unit(s.end_unit, d) / s.end_value; };
+  auto take_snapshots = [&](const Diagnostics& d) {
+    while (next_snapshot < s.snapshots.size() &&
+           in_unit(s.snapshot_unit, d) >= s.snapshots[next_snapshot]) {
       CentredFields c = centred_fields(rhs, y);
       if (dec)  // rank 0 keeps the whole grid's fields, the others only the times
         for (auto* f : {&c.nu, &c.theta, &c.wx, &c.wy}) *f = dec->gather(f->data());
-      r.snapshots.push_back({tau, collisions, std::move(c)});
+      r.snapshots.push_back({d.tau, d.collisions, std::move(c)});
       ++next_snapshot;
     }
   };
@@ -272,13 +272,13 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
     r.milestones.variance_thermal = s.coarse_thermal_variance;
     r.series.push_back(d);
     r.milestones.update(d);
-    take_snapshots(y[L.clock()]);
+    take_snapshots(d);
   }
   // tau at which the run ends, if the end is given in tau or time (exact landing). The
   // reference clock t(tau) does not depend on the state, so a physical end time is
   // inverted once, by bisection (t is monotone in tau).
-  double tau_end = s.end_unit == EndUnit::kTau ? s.end_value : INFINITY;
-  if (s.end_unit == EndUnit::kTime) {
+  double tau_end = s.end_unit == RunUnit::kTau ? s.end_value : INFINITY;
+  if (s.end_unit == RunUnit::kTime) {
     double lo = 0.0, hi = 1.0;
     while (rhs.frame().time(hi) < s.end_value) hi *= 2.0;
     for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) {
@@ -326,7 +326,6 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
       // recorded rows every series_every steps.
       double sound = first_bad_value(L, y.data()) ? 0.0 : 1.0;
       rhs.min({&sound, 1});
-      const double collisions = y[L.clock()];
       const bool record = step % s.series_every == 0;
       if (sound == 0.0) {
         // Say what, where and when; the series and extremes end with the last finite state,
@@ -355,7 +354,7 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
       const bool done = progress_of(d) >= 1.0 - 1e-14;
       const bool report = root && hooks.progress && hooks.progress_due && hooks.progress_due();
       if (record || done) r.series.push_back(d);
-      take_snapshots(collisions);
+      take_snapshots(d);
       if (report) hooks.progress(d, progress_of(d));
     }
   } catch (const std::exception& e) {

@@ -3,6 +3,8 @@
 // and tvd_ms4, whose history the checkpoint keeps); the ARKODE steppers start afresh and
 // agree to within their tolerance on a smooth flow. End to end through the command line:
 // tests/cli/test_cli.sh.
+#include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -11,6 +13,8 @@
 #include <viscogas/app/run.hpp>
 #include <viscogas/hydro/initial.hpp>
 #include <viscogas/io/output_dir.hpp>
+
+#include "read_dataset.hpp"
 
 namespace fs = std::filesystem;
 using namespace viscogas;
@@ -195,4 +199,44 @@ TEST_CASE("hydro run extended by --resume with a later end repeats the longer ru
   CHECK(summary(a)["final"]["tau"] == 600.0);
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+TEST_CASE("hydro snapshots by tau: at the first step at or past each, kept by an extension",
+          "[unit]") {
+  const fs::path a = fs::temp_directory_path() / "viscogas-test-hydro-snap-tau";
+  fs::remove_all(a);
+  auto paper = [](const char* end, const char* snapshots) {
+    return cases::load_case(
+        "prl2004-hd",
+        {"hydro.nx=12", "hydro.ny=12", "hydro.initial.cutoff=100.0", "hydro.end.unit=\"tau\"",
+         std::string("hydro.end.value=") + end, "output.snapshot_unit=\"tau\"",
+         std::string("output.snapshots=") + snapshots, "output.series_every=1"});
+  };
+  auto summary = [](const fs::path& dir) {
+    std::ifstream i(dir / "summary.json");
+    return nlohmann::json::parse(i);
+  };
+  app::run_case(paper("300.0", "[0.0, 100.0, 250.0]"), {a, false, true, "test"});
+  const auto tau = test::read_series(a / "results.h5", "tau");
+  const auto j = summary(a);
+  REQUIRE(j["snapshots"].size() == 3);
+  for (std::size_t q = 0; q < 3; ++q) {
+    const double asked = std::array{0.0, 100.0, 250.0}[q];
+    const double at = j["snapshots"][q]["tau"].get<double>();
+    const auto row = std::find(tau.begin(), tau.end(), at);  // every step is a row
+    REQUIRE(row != tau.end());
+    CHECK(at >= asked);
+    if (row != tau.begin()) CHECK(*(row - 1) < asked);
+  }
+  // Extended to tau = 600 with one more; one before the checkpoint's tau = 300 is refused.
+  app::RunOptions resume{{}, false, true, "test"};
+  resume.resume_dir = a;
+  CHECK_THROWS_WITH(app::run_case(paper("600.0", "[0.0, 100.0, 250.0, 280.0]"), resume),
+                    Catch::Contains("tau = 280 is not after the checkpoint's tau = 300"));
+  app::run_case(paper("600.0", "[0.0, 100.0, 250.0, 500.0]"), resume);
+  const auto k = summary(a);
+  REQUIRE(k["snapshots"].size() == 4);
+  CHECK(k["snapshots"][2] == j["snapshots"][2]);
+  CHECK(k["snapshots"][3]["tau"].get<double>() >= 500.0);
+  fs::remove_all(a);
 }

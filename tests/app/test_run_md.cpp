@@ -2,34 +2,25 @@
 // uninterrupted one bit for bit (issue 4).
 #include <hdf5.h>
 
+#include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <viscogas/app/progress.hpp>
 #include <viscogas/app/run.hpp>
+
+#include "read_dataset.hpp"
 
 namespace fs = std::filesystem;
 using namespace viscogas;
 
 namespace {
-std::vector<double> read_dataset(const fs::path& file, const std::string& path) {
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  const hid_t d = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
-  const hid_t sp = H5Dget_space(d);
-  const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(sp));
-  std::vector<double> v(n);
-  H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-  H5Sclose(sp);
-  H5Dclose(d);
-  H5Fclose(f);
-  return v;
-}
-std::vector<double> read_series(const fs::path& file, const char* name) {
-  return read_dataset(file, std::string("/series/") + name);
-}
+using test::read_dataset;
+using test::read_series;
 // The time series of the runs in directories a and b are the same, every double.
 void check_same_series(const fs::path& a, const fs::path& b) {
   for (const char* name : {"E", "collisions", "time", "pressure", "kurtosis"}) {
@@ -206,6 +197,30 @@ TEST_CASE("md run ending by physical time stops at that time exactly", "[md]") {
   CHECK(t[t.size() - 2] < 3.0);
   std::ifstream ia(a / "summary.json");
   CHECK(nlohmann::json::parse(ia)["status"] == "completed");
+  fs::remove_all(a);
+}
+
+TEST_CASE("md snapshots by physical time: each at the first series row at or past it", "[md]") {
+  const fs::path a = fs::temp_directory_path() / "viscogas-test-md-snap-time";
+  fs::remove_all(a);
+  const auto c = cases::load_case(
+      "md-quick", {"gas.N=1000", "md.end.unit=\"time\"", "md.end.value=3.0",
+                   "output.snapshot_unit=\"time\"", "output.snapshots=[0.0, 1.5, 2.5, 4.0]"});
+  app::run_case(c, {a, false, true, "test"});
+  const auto t = read_series(a / "results.h5", "time");
+  std::ifstream ia(a / "summary.json");
+  const auto j = nlohmann::json::parse(ia);
+  REQUIRE(j["snapshots"].size() == 3);
+  CHECK(j["snapshots_not_reached"] == nlohmann::json::array({4.0}));
+  for (std::size_t q = 0; q < 3; ++q) {
+    const double asked = std::array{0.0, 1.5, 2.5}[q];
+    const double at = j["snapshots"][q]["time"].get<double>();
+    // The row it was taken at is the first at or past `asked`.
+    const auto row = std::find(t.begin(), t.end(), at);
+    REQUIRE(row != t.end());
+    CHECK(at >= asked);
+    if (row != t.begin()) CHECK(*(row - 1) < asked);
+  }
   fs::remove_all(a);
 }
 

@@ -225,7 +225,7 @@ TEST_CASE("output.snapshots must increase, for hydro and md alike", "[unit]") {
     } catch (const CaseError& e) {
       REQUIRE(e.diagnostics().size() == 1);
       CHECK_THAT(e.diagnostics()[0].format(),
-                 Contains("output.snapshots: collision counts must increase"));
+                 Contains("output.snapshots: the snapshots must increase"));
     }
   }
 }
@@ -277,6 +277,30 @@ TEST_CASE("snapshots after an end in collisions are announced before the run, no
                                            "output.snapshots=[0.0, 2.0]"});
   REQUIRE(hd.notes().size() == 1);
   CHECK_THAT(hd.notes()[0], Contains("C = 2 after the end (hydro.end.value = 1 collisions"));
+  // Snapshots in the end's unit, tau: announced the same way; in another unit, not.
+  const auto by_tau =
+      load_case("prl2004-hd", {"hydro.end.unit=tau", "hydro.end.value=10",
+                               "output.snapshot_unit=tau", "output.snapshots=[5.0, 20.0]"});
+  REQUIRE(by_tau.notes().size() == 1);
+  CHECK_THAT(by_tau.notes()[0], Contains("tau = 20 after the end (hydro.end.value = 10 tau)"));
+  CHECK(load_case("prl2004-hd",
+                  {"hydro.end.unit=tau", "hydro.end.value=10", "output.snapshots=[5.0, 20.0]"})
+            .notes()
+            .empty());
+}
+
+TEST_CASE("output.snapshot_unit: tau in the hydro only", "[unit]") {
+  CHECK(load_case("prl2004-hd", {"output.snapshot_unit=tau"}).get_string("output.snapshot_unit") ==
+        "tau");
+  CHECK(load_case("md-quick", {"output.snapshot_unit=time"}).get_string("output.snapshot_unit") ==
+        "time");
+  try {
+    load_case("md-quick", {"output.snapshot_unit=tau"});
+    FAIL("no error");
+  } catch (const CaseError& e) {
+    REQUIRE(e.diagnostics().size() == 1);
+    CHECK_THAT(e.diagnostics()[0].format(), Contains("output.snapshot_unit: the md has no tau"));
+  }
 }
 
 TEST_CASE("hydro: an effect list in which nothing bounds the time step is refused", "[unit]") {

@@ -85,7 +85,7 @@ struct Setup {
     o.atol = rtol * 1e-3;
     auto st = hydro::make_time_stepper(o, y.size());
     hydro::RunSettings s;
-    s.end_unit = hydro::EndUnit::kTau;
+    s.end_unit = hydro::RunUnit::kTau;
     s.end_value = end_tau;
     s.mode_indices = std::move(modes);
     return hydro::run(*rhs, *st, std::move(y), s);

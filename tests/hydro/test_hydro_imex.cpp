@@ -143,7 +143,7 @@ TEST_CASE("the ARKODE steppers run to a collision count, which has no end time",
     auto y = s.initial(noise(40.0, 6));
     auto st = hydro::make_time_stepper(o, y.size());
     hydro::RunSettings rs;
-    rs.end_unit = hydro::EndUnit::kCollisions;
+    rs.end_unit = hydro::RunUnit::kCollisions;
     rs.end_value = 20.0;
     const auto r = hydro::run(*s.rhs, *st, std::move(y), rs);
     CHECK(r.status == "completed");

@@ -277,7 +277,7 @@ TEST_CASE("hydro run ending at a physical time lands on it", "[validation]") {
   o.method = "ssp_rk3";
   auto st = hydro::make_time_stepper(o, s.rhs->layout().size());
   hydro::RunSettings rs;
-  rs.end_unit = hydro::EndUnit::kTime;
+  rs.end_unit = hydro::RunUnit::kTime;
   rs.end_value = 1234.5;  // physical time (t0 = 18.7 for this gas: well into the cooling)
   const auto r = hydro::run(*s.rhs, *st, s.initial({}), rs);
   REQUIRE(r.status == "completed");

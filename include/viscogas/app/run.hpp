@@ -56,28 +56,35 @@ std::ifstream open_checkpoint(const std::filesystem::path& file, const char (&ma
                               const std::vector<std::string>& may_differ = {},
                               std::optional<cases::CaseDocument>* extends = nullptr,
                               const char* older = nullptr, bool* is_older = nullptr);
+// Where a run is, in each unit its end (*.end.unit) and its snapshots (output.snapshot_unit)
+// may be given in: collisions per particle, tau (the hydro's; NaN in the md), physical time.
+struct RunPosition {
+  double collisions = 0, tau = NAN, time = 0;
+  double in(const std::string& unit) const {
+    return unit == "collisions" ? collisions : unit == "tau" ? tau : time;
+  }
+};
+
 // Extending a run (docs/outputs.md): a run of case c resumed from a checkpoint made with case
-// `old`, which differs from c in extension keys only (open_checkpoint made sure). Checks c
-// against what the checkpoint has done: c's end (`end_key`) must not be before the
-// checkpoint (`done`, in the end's unit, which `unit` names: "C", "tau", "t"); c's
-// output.snapshots must begin with the `taken` snapshots of old's list and ask for the
-// others after the checkpoint's collision count `at_collisions`. CaseError naming the key if
-// not. Returns what the run changes, for its report on stderr: ", extending the run from
-// <end_key> = A to B" and/or ", with a new <other keys>".
+// `old`, which differs from c in extension keys only (open_checkpoint made sure), at `at`.
+// Checks c against what the checkpoint has done: c's end (`end_key`, in c's end unit) must not
+// be before the checkpoint; c's output.snapshots must begin with the `taken` snapshots of old's
+// list and ask for the others after the checkpoint (in output.snapshot_unit, which is not an
+// extension key). CaseError naming the key if not. Returns what the run changes, for its report
+// on stderr: ", extending the run from <end_key> = A to B" and/or ", with a new <other keys>".
 std::string check_extension(const cases::CaseDocument& c, const cases::CaseDocument& old,
-                            const std::string& end_key, const std::string& unit, double done,
-                            std::size_t taken, double at_collisions);
+                            const std::string& end_key, const RunPosition& at, std::size_t taken);
 // Its counterpart: writes DIR/checkpoint.bin atomically (the partial file renamed when
 // whole), the header that open_checkpoint checks, then what `body` writes.
 void save_checkpoint(const io::OutputDir& od, const char (&magic)[8], const std::string& case_text,
                      const std::function<void(std::ostream&)>& body);
 
-// The collision counts of output.snapshots after the first `taken`: the snapshots the run
-// did not reach. For a completed run (status "completed") that is not empty, a warning on
-// stderr names them (a run whose end was shortened with --set, say: not an error); md and
+// The entries of output.snapshots after the first `taken`: the snapshots the run did not
+// reach. For a completed run (status "completed", ended at `end`) that is not empty, a warning
+// on stderr names them (a run whose end was shortened with --set, say: not an error); md and
 // hydro list them in summary.json as "snapshots_not_reached".
 std::vector<double> snapshots_not_reached(const cases::CaseDocument& c, std::size_t taken,
-                                          const std::string& status, double final_collisions,
+                                          const std::string& status, const RunPosition& end,
                                           const RunOptions& opts);
 
 // Runs the case; returns the output directory.

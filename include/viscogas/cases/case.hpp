@@ -95,6 +95,10 @@ std::vector<CaseListing> list_cases();
 // them has), in schema order: what a checkpoint's case and a resuming case disagree on.
 std::vector<std::string> differing_keys(const CaseDocument& a, const CaseDocument& b);
 
+// The symbol of a unit of *.end.unit or output.snapshot_unit in messages: "C" (collisions per
+// particle), "tau", "t" (time).
+std::string unit_symbol(const std::string& unit);
+
 // Edit distance, for "did you mean" hints.
 std::size_t edit_distance(const std::string& a, const std::string& b);
 // The candidate nearest to word within a small edit distance, or "".

@@ -1,7 +1,7 @@
 #pragma once
 // The hydro run loop: steps until the end condition, records the time series, takes
-// snapshots at requested collision counts, reports progress, honours a stop request, hands
-// out checkpoints and continues from one.
+// snapshots at requested collisions, tau or times, reports progress, honours a stop request,
+// hands out checkpoints and continues from one.
 
 #include <cmath>
 #include <functional>
@@ -13,14 +13,19 @@
 
 namespace viscogas::hydro {
 
-enum class EndUnit { kCollisions, kTau, kTime };
+// The units a run's end and its snapshots are given in: collisions per particle (of the
+// reference clock, dC/dtau = sqrt(<Theta>)/2), tau, physical time.
+enum class RunUnit { kCollisions, kTau, kTime };
+RunUnit run_unit(const std::string& name);        // "collisions", "tau", "time"
+double in_unit(RunUnit u, const Diagnostics& d);  // d.collisions, d.tau or d.time
 
 struct RunSettings {
-  EndUnit end_unit = EndUnit::kTau;
+  RunUnit end_unit = RunUnit::kTau;
   double end_value = 1.0;
-  int series_every = 1;                     // record every n-th step (and the first and last)
-  std::vector<double> snapshot_collisions;  // taken at the first step reaching each
-  std::vector<int> mode_indices;            // Fourier amplitudes in the time series
+  int series_every = 1;             // record every n-th step (and the first and last)
+  RunUnit snapshot_unit = RunUnit::kCollisions;
+  std::vector<double> snapshots;    // in snapshot_unit; taken at the first step reaching each
+  std::vector<int> mode_indices;    // Fourier amplitudes in the time series
   // The cluster measures' coarse-graining (diagnostics.hpp; 0: over cells) and the
   // equilibrium variance of its boxes' nu, S(0) / (disks per box) (NaN: not known).
   int coarse_boxes = 0;
