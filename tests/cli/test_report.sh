@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# tools/report.py on a small set of runs (the cases of tools/main.sh, cut short): the page
-# has Figs. 1-5, embeds figures that exist, and every number of its table is the run's
+# tools/report.py on a small set of runs (the cases of tools/main.sh, cut short): each plot is
+# drawn only for the runs it fits, snapshots titled at the requested C; the page has Figs. 1-5, embeds figures that exist, and every number of its table is the run's
 # summary.json value (check_report.py); a page with a changed number fails the check; where
 # Debian's chromium is installed, a headless screenshot of the page is taken (else skipped,
 # saying so).
@@ -26,6 +26,27 @@ for d in "$tmp"/runs/*; do
     *) /usr/bin/python3 "$tools/plot_hydro.py" "$d" > /dev/null ;;
   esac || { echo "FAIL: plot $d"; fail=1; }
 done
+# Each figure only for the runs it fits: Fig. 2 (hydro) and 3 for the thermal start, 4 and 5 for
+# the shear mode; snapshot panels titled with the requested value, not the step's.
+for f in fig2-energy.png fig3-density.png; do
+  [ -e "$tmp/runs/prl2004-hd/$f" ] || { echo "FAIL: prl2004-hd has no $f"; fail=1; }
+  [ ! -e "$tmp/runs/shear-mode-k0.03/$f" ] || { echo "FAIL: a shear-mode run drew $f"; fail=1; }
+done
+for f in fig4-shear.png fig5-modes.png; do
+  [ -e "$tmp/runs/shear-mode-k0.03/$f" ] || { echo "FAIL: shear-mode-k0.03 has no $f"; fail=1; }
+  [ ! -e "$tmp/runs/prl2004-hd/$f" ] || { echo "FAIL: prl2004-hd drew $f"; fail=1; }
+done
+titles=$(cd "$tools" && /usr/bin/python3 -c "
+import h5py, sys, results_h5
+f = h5py.File(sys.argv[1] + '/results.h5')
+snaps = [f['snapshots'][k] for k in sorted(f['snapshots'])]
+print(' | '.join(results_h5.snapshot_titles(f, snaps)), '|', ' '.join(f'{g.attrs[\"collisions\"]:.6g}' for g in snaps))
+" "$tmp/runs/prl2004-hd")
+case "$titles" in
+  "C = 0 | C = 200 | 0 200") echo "FAIL: the check needs a snapshot taken past its C: $titles"; fail=1 ;;
+  "C = 0 | C = 200 | 0 "*) echo "ok   snapshot titles at the requested C (taken at: ${titles##*| })" ;;
+  *) echo "FAIL: snapshot titles: $titles"; fail=1 ;;
+esac
 /usr/bin/python3 "$tools/report.py" "$tmp/runs" --html "$tmp/report.html" > /dev/null || { echo "FAIL: report.py"; exit 1; }
 /usr/bin/python3 "$here/check_report.py" "$tmp/report.html" "$tmp/runs" || fail=1
 # The check catches a number that is not the summary's.
