@@ -67,6 +67,19 @@ int main(int argc, char** argv) {
                    "best, median and worst rate; work-precision: runs per setting, the least "
                    "wall time printed (default 3, with --quick 1)")
       ->check(CLI::Range(1, 1000));
+  std::vector<int> bench_grids;
+  bench
+      ->add_option("--grids", bench_grids,
+                   "work-precision: the grids n x n, e.g. 32,64,128,256 (default 32,64; "
+                   "--problem cluster: 50)")
+      ->delimiter(',')
+      ->check(CLI::Range(8, 4096));
+  std::string bench_problem;
+  bench
+      ->add_option("--problem", bench_problem,
+                   "work-precision: density_mode (smooth, to tau = 50; the default) or cluster "
+                   "(the paper's gas from thermal_modes to tau = 1000, C ~ 500)")
+      ->check(CLI::IsMember({"density_mode", "cluster"}));
   std::string bench_checkpoint;
   bench->add_option("--checkpoint", bench_checkpoint,
                     "md: measure from the checkpoint in this run directory instead");
@@ -240,8 +253,14 @@ int main(int argc, char** argv) {
         fmt::print(stderr, "viscogas: --sizes is for the homogeneous gas, not --checkpoint\n");
         return 2;
       }
+      if (bench_what != "work-precision" && (!bench_grids.empty() || !bench_problem.empty())) {
+        fmt::print(stderr, "viscogas: --grids and --problem are options of bench work-precision\n");
+        return 2;
+      }
       if (bench_what == "work-precision")
-        return viscogas::app::bench_work_precision(bench_quick, bench_repeat);
+        return viscogas::app::bench_work_precision(
+            bench_quick, bench_repeat, bench_grids,
+            bench_problem.empty() ? "density_mode" : bench_problem);
       return bench_what == "md"
                  ? viscogas::app::bench_md(bench_quick, bench_checkpoint,
                                            bench_repeat ? bench_repeat : 1, bench_sizes,

@@ -253,6 +253,8 @@ expect 2 "md.initial.amplitude: the heat mode's density wave (0.596) would push 
 expect 0 "md-sound-wave: ok" -- "$bin" check md-sound-wave --set md.initial.kind=temperature_mode
 expect 1 "lacks mode 7" -- /usr/bin/python3 "$tools/compare_modes.py" --md "$tmp/sw1" --hydro "$tmp/hw1" --mode 7
 expect 2 "options of bench md" -- "$bin" bench work-precision --quick --sizes 500
+expect 2 "options of bench work-precision" -- "$bin" bench hydro --quick --grids 64
+expect 2 "--problem: cluste not in {density_mode,cluster}" -- "$bin" bench work-precision --problem cluste
 expect 0 "    2000   viscoelastic" -- "$bin" bench md --quick --sizes 500,2000
 expect 2 "not --checkpoint" -- "$bin" bench md --quick --sizes 500 --checkpoint "$tmp/m"
 # A dilute gas: cells wider than sigma (docs/md.md, "Dilute gases").

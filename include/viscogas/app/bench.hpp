@@ -6,10 +6,13 @@
 #include <vector>
 namespace viscogas::app {
 int bench_hydro(bool quick);
-// Error against wall time of every hydro time stepper and setting on a smooth nonlinear
-// problem (src/app/bench_work_precision.cpp says which); least time over `repeat` runs
-// (0: 3, or 1 with quick).
-int bench_work_precision(bool quick, int repeat = 0);
+// Error against wall time of every hydro time stepper and setting (src/app/bench_work_precision.cpp
+// says which) on `problem`: "density_mode" (smooth, to tau = 50) or "cluster" (the paper's gas
+// from thermal_modes into its cluster phase, to tau = 1000, C ~ 500), on the grids n^2 of
+// `grids` (none: 32 and 64, or 32 with quick; cluster: 50); least time over `repeat` runs (0:
+// 3, or 1 with quick).
+int bench_work_precision(bool quick, int repeat = 0, const std::vector<int>& grids = {},
+                         const std::string& problem = "density_mode");
 // The numbers of disks bench_md measures when given no sizes.
 inline const std::vector<std::size_t> kBenchMdSizes{10000, 100000};
 // Homogeneous gas at N = each of `sizes` (none given: kBenchMdSizes); with a checkpoint
