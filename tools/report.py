@@ -173,7 +173,9 @@ def observed(fig, runs):
                                               "20 000, gone at 70 000"))
         if fig == "Fig. 2" and m:
             late = get(s, "final.E_over_E_HCS") or get(s, "final.E_over_E_HCS_collisions")
-            words.append(f"{s['case']}: E leaves the Haff law by 10% at C = "
+            law = ("the paper's first-order Haff law (the plot marks it against second-order "
+                   "cooling)" if s["module"] == "md" else "the modified Haff law")
+            words.append(f"{s['case']}: E leaves {law} by 10% at C = "
                          f"{fmt(m.get('hcs_energy_deviates_10pc'))}; at the end E is "
                          f"{fmt(late)} times the law's value"
                          + (", above it as in the paper" if late and late > 1 else
