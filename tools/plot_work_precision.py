@@ -50,7 +50,10 @@ def main():
         ax.set_title(f"{grid} cells")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
-    fig.suptitle("prl2004-hd physics, density mode 0.99, tau = 50 (viscogas bench work-precision)",
+    # The problem as the bench's first line names it: "... physics from X to tau = T; ...".
+    head = re.search(r"physics (.*?) to tau = (\S+);", src.read_text())
+    problem = f"{head.group(1)}, tau = {head.group(2)}" if head else "density mode 0.99, tau = 50"
+    fig.suptitle(f"prl2004-hd physics {problem} (viscogas bench work-precision)",
                  fontsize=9)
     fig.tight_layout()
     fig.savefig(dst, dpi=130)
