@@ -574,31 +574,28 @@ void write_hydro_outputs(const cases::CaseDocument& c, const RunOptions& opts,
           h5.write(std::string("/series/") + name, v, s.size(), nm);
         }
       }
-      h5.create_group("/snapshots");
-      for (std::size_t q = 0; q < r.snapshots.size(); ++q) {
-        const auto& sn = r.snapshots[q];
-        const std::string grp = fmt::format("/snapshots/{:03d}", q);
+      // A snapshot's group: its tau and C, and the centred fields of shape (ny, nx).
+      const auto ny = static_cast<std::size_t>(g.ny), nx = static_cast<std::size_t>(g.nx);
+      auto write_snapshot = [&](const std::string& grp, const hydro::Snapshot& sn) {
         h5.create_group(grp);
         h5.attribute(grp, "tau", sn.tau);
         h5.attribute(grp, "collisions", sn.collisions);
-        h5.attribute(grp, "T_h_over_T0", p.frame->temperature_ratio(sn.tau));
-        const auto ny = static_cast<std::size_t>(g.ny), nx = static_cast<std::size_t>(g.nx);
         h5.write(grp + "/nu", sn.fields.nu, ny, nx);
         h5.write(grp + "/theta", sn.fields.theta, ny, nx);
         h5.write(grp + "/wx", sn.fields.wx, ny, nx);
         h5.write(grp + "/wy", sn.fields.wy, ny, nx);
+      };
+      h5.create_group("/snapshots");
+      for (std::size_t q = 0; q < r.snapshots.size(); ++q) {
+        const auto& sn = r.snapshots[q];
+        const std::string grp = fmt::format("/snapshots/{:03d}", q);
+        write_snapshot(grp, sn);
+        h5.attribute(grp, "T_h_over_T0", p.frame->temperature_ratio(sn.tau));
         h5.write_vectors(grp + "/w", sn.fields.wx, sn.fields.wy, {ny, nx});  // for ParaView
       }
       if (r.kept) {  // a failed run's last sound state (simulation.hpp, RunResult::kept)
-        const auto ny = static_cast<std::size_t>(g.ny), nx = static_cast<std::size_t>(g.nx);
-        h5.create_group("/failure");
+        write_snapshot("/failure", *r.kept);
         h5.attribute("/failure", "status", r.status);
-        h5.attribute("/failure", "tau", r.kept->tau);
-        h5.attribute("/failure", "collisions", r.kept->collisions);
-        h5.write("/failure/nu", r.kept->fields.nu, ny, nx);
-        h5.write("/failure/theta", r.kept->fields.theta, ny, nx);
-        h5.write("/failure/wx", r.kept->fields.wx, ny, nx);
-        h5.write("/failure/wy", r.kept->fields.wy, ny, nx);
       }
       h5.close();
     }

@@ -316,10 +316,9 @@ nlohmann::json resume_record(const cases::CaseDocument& c,
   }
   const bool by_collisions = c.get_string("md.end.unit") == "collisions";
   const double old_end = extends->get_float("md.end.value");
-  const double done = by_collisions ? at.collisions : at.time;
-  change = check_extension(c, *extends, "md.end.value",
-                           {.collisions = at.collisions, .tau = NAN, .time = at.time},
-                           rs.snapshots.size());
+  const RunPosition pos{.collisions = at.collisions, .tau = NAN, .time = at.time};
+  const double done = pos.in(c.get_string("md.end.unit"));
+  change = check_extension(c, *extends, "md.end.value", pos, rs.snapshots.size());
   // The run of c resynchronises where the old run did, except at the old end when that
   // cut a chunk of md.series_interval short (an end by time always does) and c goes on.
   const double q = old_end / c.get_float("md.series_interval");

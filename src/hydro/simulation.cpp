@@ -255,13 +255,18 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
   };
   std::size_t next_snapshot = r.snapshots.size();  // snapshots are taken in order
   auto progress_of = [&](const Diagnostics& d) { return in_unit(s.end_unit, d) / s.end_value; };
+  // A state's centred fields as a snapshot: rank 0 keeps the whole grid's fields, the
+  // others only the times (a collective call with a decomposition).
+  auto snapshot_of = [&](const std::vector<double>& state, const Diagnostics& at) {
+    CentredFields c = centred_fields(rhs, state);
+    if (dec)
+      for (auto* f : {&c.nu, &c.theta, &c.wx, &c.wy}) *f = dec->gather(f->data());
+    return Snapshot{at.tau, at.collisions, std::move(c)};
+  };
   auto take_snapshots = [&](const Diagnostics& d) {
     while (next_snapshot < s.snapshots.size() &&
            in_unit(s.snapshot_unit, d) >= s.snapshots[next_snapshot]) {
-      CentredFields c = centred_fields(rhs, y);
-      if (dec)  // rank 0 keeps the whole grid's fields, the others only the times
-        for (auto* f : {&c.nu, &c.theta, &c.wx, &c.wy}) *f = dec->gather(f->data());
-      r.snapshots.push_back({d.tau, d.collisions, std::move(c)});
+      r.snapshots.push_back(snapshot_of(y, d));
       ++next_snapshot;
     }
   };
@@ -292,12 +297,6 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
   // The state before each step (d's), kept for a failed run's report; ~0.3% of a step's
   // time at 50^2 (docs/hydro.md, "Failures").
   std::vector<double> y_before;
-  auto keep = [&](const std::vector<double>& state, const Diagnostics& at) {
-    CentredFields c = centred_fields(rhs, state);
-    if (dec)
-      for (auto* f : {&c.nu, &c.theta, &c.wx, &c.wy}) *f = dec->gather(f->data());
-    r.kept = Snapshot{at.tau, at.collisions, std::move(c)};
-  };
   const double nu_limit = rhs.transport().packing_limit() / rhs.transport().packing_fraction();
   double first_step = NAN;  // in tau, of this part of the run
   try {
@@ -334,7 +333,7 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
         if (r.series.back().tau != d.tau) r.series.push_back(d);
         failed = true;
         y = std::move(y_before);
-        keep(y, d);
+        r.kept = snapshot_of(y, d);
         break;
       }
       d = diagnose(rhs, tau, y, s.mode_indices, coarse);
@@ -347,7 +346,7 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
       if (!guard.empty()) {
         r.status = guard;
         r.series.push_back(d);
-        keep(y, d);
+        r.kept = snapshot_of(y, d);
         failed = true;
         break;
       }
@@ -363,7 +362,7 @@ RunResult run(RightHandSide& rhs, TimeStepper& stepper, std::vector<double> y, c
     // decomposition the gather could wait on a rank that did not throw; y stays as it is.
     if (!dec && y_before.size() == y.size()) {
       y = std::move(y_before);
-      keep(y, d);
+      r.kept = snapshot_of(y, d);
       if (r.series.back().tau != d.tau) r.series.push_back(d);
       failed = true;
     }

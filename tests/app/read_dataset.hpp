@@ -1,7 +1,9 @@
 #pragma once
-// Reads back what a run wrote to its results.h5, for the run tests.
+// Reads back what a run wrote to its results.h5, and checks on it, for the run tests.
 #include <hdf5.h>
 
+#include <algorithm>
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -26,6 +28,17 @@ inline std::vector<double> read_dataset(const std::filesystem::path& file,
 // A column of the run's time series, /series/<name>.
 inline std::vector<double> read_series(const std::filesystem::path& file, const char* name) {
   return read_dataset(file, std::string("/series/") + name);
+}
+
+// A snapshot asked for at `asked` and taken at `at` (in the unit of `rows`, the recorded
+// column it was taken at: every step's tau, or every md row's time) was taken at the first
+// row at or past `asked`.
+inline void check_taken_at_first_row(const std::vector<double>& rows, double asked, double at) {
+  INFO("asked " << asked << ", taken at " << at);
+  const auto row = std::find(rows.begin(), rows.end(), at);
+  REQUIRE(row != rows.end());
+  CHECK(at >= asked);
+  if (row != rows.begin()) CHECK(*(row - 1) < asked);
 }
 
 }  // namespace viscogas::test

@@ -220,14 +220,9 @@ TEST_CASE("hydro snapshots by tau: at the first step at or past each, kept by an
   const auto tau = test::read_series(a / "results.h5", "tau");
   const auto j = summary(a);
   REQUIRE(j["snapshots"].size() == 3);
-  for (std::size_t q = 0; q < 3; ++q) {
-    const double asked = std::array{0.0, 100.0, 250.0}[q];
-    const double at = j["snapshots"][q]["tau"].get<double>();
-    const auto row = std::find(tau.begin(), tau.end(), at);  // every step is a row
-    REQUIRE(row != tau.end());
-    CHECK(at >= asked);
-    if (row != tau.begin()) CHECK(*(row - 1) < asked);
-  }
+  for (std::size_t q = 0; q < 3; ++q)  // output.series_every = 1: every step is a row
+    test::check_taken_at_first_row(tau, std::array{0.0, 100.0, 250.0}[q],
+                                   j["snapshots"][q]["tau"].get<double>());
   // Extended to tau = 600 with one more; one before the checkpoint's tau = 300 is refused.
   app::RunOptions resume{{}, false, true, "test"};
   resume.resume_dir = a;

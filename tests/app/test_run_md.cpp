@@ -212,15 +212,9 @@ TEST_CASE("md snapshots by physical time: each at the first series row at or pas
   const auto j = nlohmann::json::parse(ia);
   REQUIRE(j["snapshots"].size() == 3);
   CHECK(j["snapshots_not_reached"] == nlohmann::json::array({4.0}));
-  for (std::size_t q = 0; q < 3; ++q) {
-    const double asked = std::array{0.0, 1.5, 2.5}[q];
-    const double at = j["snapshots"][q]["time"].get<double>();
-    // The row it was taken at is the first at or past `asked`.
-    const auto row = std::find(t.begin(), t.end(), at);
-    REQUIRE(row != t.end());
-    CHECK(at >= asked);
-    if (row != t.begin()) CHECK(*(row - 1) < asked);
-  }
+  for (std::size_t q = 0; q < 3; ++q)
+    test::check_taken_at_first_row(t, std::array{0.0, 1.5, 2.5}[q],
+                                   j["snapshots"][q]["time"].get<double>());
   fs::remove_all(a);
 }
 
