@@ -68,7 +68,7 @@ target_link_libraries(viscogas_linear PUBLIC viscogas_physics Eigen3::Eigen SUND
                       SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 
 viscogas_library(hydro src/hydro/grid.cpp src/hydro/frame.cpp src/hydro/transport.cpp src/hydro/rhs.cpp
-                 src/hydro/time_steppers.cpp src/hydro/arkode_imex.cpp src/hydro/implicit_jacobian.cpp
+                 src/hydro/time_steppers.cpp src/hydro/arkode_imex.cpp src/hydro/krylov.cpp src/hydro/implicit_jacobian.cpp
                  src/hydro/initial.cpp src/hydro/diagnostics.cpp
                  src/hydro/simulation.cpp src/hydro/viscous_stress.cpp src/hydro/decomposition.cpp
                  src/hydro/effects/registry.cpp src/hydro/effects/advection.cpp src/hydro/effects/pressure.cpp

@@ -89,9 +89,9 @@ set_tests_properties("stress: every stress-* case ends as documented, positive, 
 
 # The hydro on many ranks (mpirun, oversubscribed: CI has 2 cores).
 find_program(VISCOGAS_MPIEXEC NAMES mpiexec mpirun REQUIRED)
-add_test(NAME "mpi: every explicit stepper on 1-4 ranks gives the serial run, checkpoints move between rank counts"
+add_test(NAME "mpi: every explicit stepper on 1-4 ranks gives the serial run, IMEX with GMRES + PFMG to its tolerance, checkpoints move between rank counts"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_mpi.sh $<TARGET_FILE:viscogas> ${VISCOGAS_MPIEXEC})
-set_tests_properties("mpi: every explicit stepper on 1-4 ranks gives the serial run, checkpoints move between rank counts"
+set_tests_properties("mpi: every explicit stepper on 1-4 ranks gives the serial run, IMEX with GMRES + PFMG to its tolerance, checkpoints move between rank counts"
                      PROPERTIES LABELS mpi COST 500 PROCESSORS 2)
 
 # Every case, cut short, under valgrind's memcheck (uninitialised reads and file bytes).

@@ -236,14 +236,14 @@ HydroProblem::HydroProblem(const cases::CaseDocument& c, ProcessGrid ranks) {
   for (const auto& e : effects) list.push_back(hydro::make_effect(e));
   const hydro::Grid grid(nx, ny, box_side / unit, box_side / unit);
   if (MpiSession::size() > 1) {
-    if (c.get_string("hydro.integrator") == "arkode_imex")
+    if (c.get_string("hydro.integrator") == "arkode_imex" &&
+        c.get_string("hydro.implicit_solver") == "klu")
       throw cases::CaseError(
-          {{c.source().string(), "hydro.integrator",
+          {{c.source().string(), "hydro.implicit_solver",
             fmt::format("arkode_imex solves its implicit part with KLU, a serial direct "
-                        "solver, and this is a run on {} ranks: run it on one rank, or choose an "
-                        "explicit integrator (ssp_rk3, ssp_rk54, tvd_ms4, arkode_erk); a parallel "
-                        "implicit solver (Krylov, preconditioned by hypre multigrid) does not "
-                        "exist yet",
+                        "solver, and this is a run on {} ranks: set hydro.implicit_solver = "
+                        "\"gmres_pfmg\" (GMRES preconditioned by hypre's PFMG, over the ranks), "
+                        "run it on one rank, or choose an explicit integrator",
                         MpiSession::size())}});
     try {
       decomposition = std::make_unique<hydro::Decomposition>(MPI_COMM_WORLD, grid, ranks.px,

@@ -146,10 +146,10 @@ void add_hydro_schema(Schema& s) {
                .when = {hydro, adaptive}});
   k.push_back({.path = "hydro.implicit_solver",
                .type = ValueType::kString,
-               .description = "arkode_imex's Newton solves: \"klu\", sparse LU of the Jacobian; "
-                              "\"gmres_pfmg\", matrix-free GMRES preconditioned by hypre's PFMG "
-                              "multigrid on heat conduction (hydro.implicit = [\"heat_conduction\"] "
-                              "only; docs/hydro.md)",
+               .description = "arkode_imex's Newton solves: \"klu\", sparse LU of the Jacobian "
+                              "(one rank); \"gmres_pfmg\", matrix-free GMRES on the temperature "
+                              "rows preconditioned by hypre's PFMG multigrid, also under mpirun "
+                              "(hydro.implicit = [\"heat_conduction\"] only; docs/hydro.md)",
                .default_toml = "\"klu\"",
                .choices = {"klu", "gmres_pfmg"},
                .when = {hydro, {"hydro.integrator", {"arkode_imex"}}}});

@@ -3,33 +3,24 @@
 // (time_steppers.hpp has the method; implicit_jacobian.hpp the Newton matrix).
 #include <arkode/arkode_arkstep.h>
 #include <cholmod.h>
+#include <nvector/nvector_parallel.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_klu.h>
-#include <sunlinsol/sunlinsol_spgmr.h>
-#include <HYPRE_struct_ls.h>
-#include <mpi.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <viscogas/hydro/decomposition.hpp>
 #include <viscogas/hydro/implicit_jacobian.hpp>
+#include <viscogas/hydro/krylov.hpp>
 #include <viscogas/hydro/time_steppers.hpp>
 
 namespace viscogas::hydro {
 namespace {
-
-// nu > 0 and Theta > 0 in every cell: the states the right-hand side is defined for.
-bool admissible(const StateLayout& L, const double* y) {
-  for (std::size_t k = 0; k < L.n; ++k)
-    if (!(y[L.nu() + k] > 0.0) || !(y[L.theta() + k] > 0.0)) return false;
-  return true;
-}
 
 // KLU's fill-reducing ordering of each block of its block triangular form: METIS nested
 // dissection through CHOLMOD (KLU's user ordering, common.ordering = 3), instead of KLU's
@@ -58,123 +49,14 @@ SuiteSparse_long nested_dissection(SuiteSparse_long n, SuiteSparse_long* col_sta
   return ok ? 1 : 0;  // KLU: 0 is a failure
 }
 
-// The preconditioner of the Krylov path (hydro.implicit_solver = "gmres_pfmg"): the Newton
-// matrix M = I - gamma J of heat conduction (heat_conduction.cpp),
-//   (M z)_Theta = z_Theta - gamma (4 / nu) div(kappa^ grad z_Theta),  kappa^ on a face the
-//   mean of its two cells,
-// with nu and kappa^ frozen at the setup's state, and the identity on the other unknowns
-// (nu, p: nothing implicit acts on them). Multiplied by nu/4 it is the symmetric positive
-// definite 5-point operator A = nu/4 - gamma div(kappa^ grad) on the periodic grid, which
-// hypre's PFMG (structured multigrid, one V-cycle from a zero guess) approximately inverts:
-// z_Theta = A^-1 (nu/4) r_Theta. GMRES corrects what the frozen coefficients and the
-// one cycle miss (J v itself is ARKODE's difference quotient of F_I).
-// GMRES's Krylov dimension (no restarts): PFMG leaves 1-2 iterations per Newton iteration
-// on prl2004-hd; SPGMR's work per solve grows with it (5 against 30: 2.5 s against 3.2 s to
-// C = 100 at 50^2), so it is small.
-constexpr int kKrylovDimension = 10;
-
-class PfmgPreconditioner {
- public:
-  explicit PfmgPreconditioner(const Grid& g) : g_(g) {
-    int initialised = 0;
-    MPI_Initialized(&initialised);
-    if (!initialised) {  // hypre speaks MPI even on one process
-      MPI_Init(nullptr, nullptr);
-      std::atexit([] {
-        int done = 0;
-        MPI_Finalized(&done);
-        if (!done) MPI_Finalize();
-      });
-    }
-    lower_[0] = lower_[1] = 0;
-    upper_[0] = g.nx - 1, upper_[1] = g.ny - 1;
-    HYPRE_StructGridCreate(MPI_COMM_SELF, 2, &grid_);
-    HYPRE_StructGridSetExtents(grid_, lower_, upper_);
-    HYPRE_Int periodic[2] = {g.nx, g.ny};
-    HYPRE_StructGridSetPeriodic(grid_, periodic);
-    HYPRE_StructGridAssemble(grid_);
-    HYPRE_StructStencilCreate(2, 5, &stencil_);
-    HYPRE_Int offsets[5][2] = {{0, 0}, {-1, 0}, {1, 0}, {0, -1}, {0, 1}};
-    for (HYPRE_Int e = 0; e < 5; ++e) HYPRE_StructStencilSetElement(stencil_, e, offsets[e]);
-    HYPRE_StructMatrixCreate(MPI_COMM_SELF, grid_, stencil_, &a_);
-    HYPRE_StructMatrixInitialize(a_);
-    for (auto* v : {&b_, &x_}) {
-      HYPRE_StructVectorCreate(MPI_COMM_SELF, grid_, v);
-      HYPRE_StructVectorInitialize(*v);
-    }
-    values_.resize(5 * g.cells());
-    weight_.resize(g.cells());
-  }
-  ~PfmgPreconditioner() {
-    if (pfmg_) HYPRE_StructPFMGDestroy(pfmg_);
-    HYPRE_StructVectorDestroy(b_);
-    HYPRE_StructVectorDestroy(x_);
-    HYPRE_StructMatrixDestroy(a_);
-    HYPRE_StructStencilDestroy(stencil_);
-    HYPRE_StructGridDestroy(grid_);
-  }
-  PfmgPreconditioner(const PfmgPreconditioner&) = delete;
-  PfmgPreconditioner& operator=(const PfmgPreconditioner&) = delete;
-
-  // A from nu and kappa^ (cells) and gamma; PFMG's hierarchy built anew.
-  void setup(const Neighbours& nb, const double* nu, const std::vector<double>& kappa,
-             double gamma) {
-    const double ax = gamma / (g_.hx * g_.hx), ay = gamma / (g_.hy * g_.hy);
-    for (std::size_t k = 0; k < g_.cells(); ++k) {
-      const double w = 0.5 * ax * (kappa[k] + kappa[nb.w[k]]), e = 0.5 * ax * (kappa[k] + kappa[nb.e[k]]);
-      const double s = 0.5 * ay * (kappa[k] + kappa[nb.s[k]]), n = 0.5 * ay * (kappa[k] + kappa[nb.n[k]]);
-      weight_[k] = 0.25 * nu[k];
-      double* v = values_.data() + 5 * k;
-      v[0] = weight_[k] + w + e + s + n;
-      v[1] = -w, v[2] = -e, v[3] = -s, v[4] = -n;
-    }
-    HYPRE_Int entries[5] = {0, 1, 2, 3, 4};
-    HYPRE_StructMatrixSetBoxValues(a_, lower_, upper_, 5, entries, values_.data());
-    HYPRE_StructMatrixAssemble(a_);
-    if (pfmg_) HYPRE_StructPFMGDestroy(pfmg_);
-    HYPRE_StructPFMGCreate(MPI_COMM_SELF, &pfmg_);
-    HYPRE_StructPFMGSetMaxIter(pfmg_, 1);
-    HYPRE_StructPFMGSetTol(pfmg_, 0.0);
-    HYPRE_StructPFMGSetZeroGuess(pfmg_);
-    HYPRE_StructPFMGSetRelaxType(pfmg_, 2);  // red-black Gauss-Seidel
-    HYPRE_StructPFMGSetNumPreRelax(pfmg_, 1);
-    HYPRE_StructPFMGSetNumPostRelax(pfmg_, 1);
-    HYPRE_StructPFMGSetup(pfmg_, a_, b_, x_);
-    ++setups_;
-  }
-  // z_Theta = A^-1 (nu/4) r_Theta.
-  void solve(const double* r, double* z) {
-    const auto n = g_.cells();
-    scratch_.resize(n);
-    for (std::size_t k = 0; k < n; ++k) scratch_[k] = weight_[k] * r[k];
-    HYPRE_StructVectorSetBoxValues(b_, lower_, upper_, scratch_.data());
-    HYPRE_StructVectorAssemble(b_);
-    HYPRE_StructVectorSetConstantValues(x_, 0.0);
-    HYPRE_StructVectorAssemble(x_);
-    HYPRE_StructPFMGSolve(pfmg_, a_, b_, x_);
-    HYPRE_ClearAllErrors();  // one cycle, tolerance 0: "not converged" is expected
-    HYPRE_StructVectorGetBoxValues(x_, lower_, upper_, z);
-  }
-  long setups() const { return setups_; }
-
- private:
-  Grid g_;
-  HYPRE_Int lower_[2], upper_[2];
-  HYPRE_StructGrid grid_ = nullptr;
-  HYPRE_StructStencil stencil_ = nullptr;
-  HYPRE_StructMatrix a_ = nullptr;
-  HYPRE_StructVector b_ = nullptr, x_ = nullptr;
-  HYPRE_StructSolver pfmg_ = nullptr;
-  std::vector<double> values_, weight_, scratch_;
-  long setups_ = 0;
-};
-
+// Serial: an NVECTOR_SERIAL over the state. With a decomposition (the Krylov path only):
+// an NVECTOR_PARALLEL over every rank's owned cells and the clock on rank 0 only, as
+// arkode_erk's (time_steppers.cpp), so that ARKODE's norms are those of the serial vector.
 class ArkodeImex final : public TimeStepper {
  public:
   ArkodeImex(const StepperOptions& o, std::size_t n) : opts_(o), n_(n) {
     if (SUNContext_Create(nullptr, &ctx_) != 0)
       throw std::runtime_error("SUNContext_Create failed");
-    y_ = N_VNew_Serial(static_cast<sunindextype>(n), ctx_);
   }
   ~ArkodeImex() override {
     if (mem_) ARKStepFree(&mem_);
@@ -188,11 +70,13 @@ class ArkodeImex final : public TimeStepper {
 
   double step(RightHandSide& rhs, double tau, std::vector<double>& y, double max_dt) override {
     rhs_ = &rhs;
-    std::copy(y.begin(), y.end(), N_VGetArrayPointer(y_));
+    if (theta_block_) theta_block_->bind(rhs);
+    if (!y_) make_vector(rhs);
+    copy_shared(y.data(), N_VGetArrayPointer(y_));
     if (!mem_) {
       create(rhs, tau, y);
     } else if (arkode_restart_needed(tau, tau_)) {
-      check(ARKStepReInit(mem_, fe, jacobian_ ? fi : nullptr, tau, y_), "ARKStepReInit");
+      check(ARKStepReInit(mem_, fe, rhs.has_implicit() ? fi : nullptr, tau, y_), "ARKStepReInit");
       check(ARKStepSetInitStep(mem_, forward_euler_step(rhs, tau, y)), "ARKStepSetInitStep");
     }
     tau_ = tau;
@@ -207,7 +91,12 @@ class ArkodeImex final : public TimeStepper {
             "ARKODE ARKStep: an explicit stage reached a non-positive density or temperature");
       throw std::runtime_error(std::string("ARKODE ARKStep: ") + ARKStepGetReturnFlagName(flag));
     }
-    std::copy(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + n_, y.begin());
+    copy_shared(N_VGetArrayPointer(y_), y.data());
+    if (rhs.decomposition()) {  // the clock, from rank 0 to all
+      double clock = clock_here_ ? y[n_ - 1] : -INFINITY;
+      rhs.max({&clock, 1});
+      y[n_ - 1] = clock;
+    }
     long fails = 0;
     ARKStepGetNumErrTestFails(mem_, &fails);
     failed_ = fails;
@@ -234,21 +123,21 @@ class ArkodeImex final : public TimeStepper {
                                      {"constraint_failures", constraint}};
     if (jacobian_ || pfmg_) ARKStepGetNumLinSolvSetups(mem_, &setups);
     if (pfmg_) {  // the Krylov path
-      long lin = 0, lin_fails = 0, psets = 0, psolves = 0, jtv = 0;
+      long lin = 0, lin_fails = 0, psets = 0;
       ARKStepGetNumLinIters(mem_, &lin);
       ARKStepGetNumLinConvFails(mem_, &lin_fails);
       ARKStepGetNumPrecEvals(mem_, &psets);
-      ARKStepGetNumPrecSolves(mem_, &psolves);
-      ARKStepGetNumJtimesEvals(mem_, &jtv);
+      const auto us = [](double s) { return static_cast<long>(1e6 * s); };
       c.insert(c.end(), {{"linear_solver_setups", setups},
                          {"linear_iterations", lin},
                          {"linear_convergence_failures", lin_fails},
                          {"preconditioner_coefficient_updates", psets},
                          {"preconditioner_setups", pfmg_->setups()},
-                         {"preconditioner_solves", psolves},
-                         {"jacobian_times_vector", jtv},
-                         {"preconditioner_setup_us", static_cast<long>(1e6 * setup_seconds_)},
-                         {"preconditioner_solve_us", static_cast<long>(1e6 * solve_seconds_)}});
+                         {"preconditioner_jacobi_setups", pfmg_->jacobi_setups()},
+                         {"preconditioner_solves", pfmg_->solves()},
+                         {"jacobian_times_vector", theta_block_->products()},
+                         {"preconditioner_setup_us", us(pfmg_->setup_seconds())},
+                         {"preconditioner_solve_us", us(pfmg_->solve_seconds())}});
       return c;
     }
     if (jacobian_) ARKStepGetNumJacEvals(mem_, &jac);
@@ -274,9 +163,54 @@ class ArkodeImex final : public TimeStepper {
     if (flag < 0) throw std::runtime_error(std::string("ARKODE: ") + what + " failed");
   }
 
+  void make_vector(const RightHandSide& rhs) {
+    const Decomposition* dec = rhs.decomposition();
+    if (!dec) {
+      y_ = N_VNew_Serial(static_cast<sunindextype>(n_), ctx_);
+      return;
+    }
+    if (rhs.has_implicit() && opts_.implicit_solver != "gmres_pfmg")
+      throw std::logic_error("arkode_imex: KLU is serial; with a decomposition only gmres_pfmg");
+    clock_here_ = dec->rank() == 0;
+    const auto local = static_cast<sunindextype>(n_ - 1 + (clock_here_ ? 1 : 0));
+    const auto global = static_cast<sunindextype>(StateLayout(rhs.grid()).size());
+    y_ = N_VNew_Parallel(dec->comm(), local, global, ctx_);
+    y_full_.resize(n_);
+    dy_full_.resize(n_);
+  }
+  // Between a state (n_ values: fields, clock) and ARKODE's vector (without the clock off
+  // rank 0), either way: the values both hold.
+  void copy_shared(const double* from, double* to) const {
+    std::copy(from, from + n_ - 1 + (clock_here_ ? 1 : 0), to);
+  }
+  // The state F reads for ARKODE's vector y: y itself when serial, else completed with a
+  // clock (unread by F) in y_full_.
+  const double* state_of(N_Vector y) {
+    if (y_full_.empty()) return N_VGetArrayPointer(y);
+    y_full_.back() = 0.0;
+    copy_shared(N_VGetArrayPointer(y), y_full_.data());
+    return y_full_.data();
+  }
+  // dy = F(t, y) (the part asked for) into ARKODE's vector ydot; false if y is not
+  // admissible on some rank (every rank returns the same, as ARKODE's decisions must agree).
+  bool evaluate(double t, N_Vector y, N_Vector ydot, Which which) {
+    const double* state = state_of(y);
+    double ok = admissible(rhs_->layout(), state) ? 1.0 : 0.0;
+    rhs_->min({&ok, 1});
+    if (ok != 1.0) return false;
+    if (y_full_.empty()) {
+      rhs_->evaluate(t, state, N_VGetArrayPointer(ydot), which);
+    } else {
+      rhs_->evaluate(t, state, dy_full_.data(), which);
+      copy_shared(dy_full_.data(), N_VGetArrayPointer(ydot));
+    }
+    return true;
+  }
+
   void create(RightHandSide& rhs, double tau, const std::vector<double>& y) {
     const bool implicit = rhs.has_implicit();
-    if (implicit) jacobian_ = std::make_unique<ImplicitJacobian>(rhs);
+    const bool krylov = implicit && opts_.implicit_solver == "gmres_pfmg";
+    if (implicit && !krylov) jacobian_ = std::make_unique<ImplicitJacobian>(rhs);
     mem_ = ARKStepCreate(fe, implicit ? fi : nullptr, tau, y_, ctx_);
     if (!mem_) throw std::runtime_error("ARKStepCreate failed");
     check(ARKStepSetUserData(mem_, this), "ARKStepSetUserData");
@@ -290,23 +224,32 @@ class ArkodeImex final : public TimeStepper {
     check(ARKStepSetPredictorMethod(mem_, 1), "ARKStepSetPredictorMethod");
     check(ARKStepSetInitStep(mem_, forward_euler_step(rhs, tau, y)), "ARKStepSetInitStep");
     const StateLayout& L = rhs.layout();
-    constraints_ = N_VNew_Serial(static_cast<sunindextype>(n_), ctx_);
+    constraints_ = N_VClone(y_);
+    N_VConst(0.0, constraints_);
     double* c = N_VGetArrayPointer(constraints_);
-    std::fill(c, c + n_, 0.0);
     std::fill(c + L.nu(), c + L.nu() + L.n, 2.0);  // 2: > 0 (ARKODE's convention)
     std::fill(c + L.theta(), c + L.theta() + L.n, 2.0);
     check(ARKStepSetConstraints(mem_, constraints_), "ARKStepSetConstraints");
-    if (implicit && opts_.implicit_solver == "gmres_pfmg") {
-      // Matrix-free GMRES (J v by ARKODE's difference quotient of F_I), preconditioned from
-      // the left by PFMG; ARKODE rebuilds the preconditioner when its Newton iteration asks
-      // (psetup with jok false: every 20 steps by default, after a convergence failure, or
-      // when gamma has changed by more than 20%).
-      jacobian_.reset();
-      pfmg_ = std::make_unique<PfmgPreconditioner>(rhs.grid());
-      solver_ = SUNLinSol_SPGMR(y_, SUN_PREC_LEFT, kKrylovDimension, ctx_);
-      if (!solver_) throw std::runtime_error("SUNLinSol_SPGMR failed");
-      check(ARKStepSetLinearSolver(mem_, solver_, nullptr), "ARKStepSetLinearSolver");
-      check(ARKStepSetPreconditioner(mem_, psetup, psolve), "ARKStepSetPreconditioner");
+    if (krylov) {
+      // Matrix-free GMRES on the Theta rows (ThetaBlockSolver), preconditioned from the left
+      // by PFMG; ARKODE rebuilds the preconditioner when its Newton iteration asks (psetup
+      // with jok false: every 20 steps by default, after a convergence failure, or when
+      // gamma has changed by more than 20%).
+      check_implicit_moves_theta_alone(rhs, tau, y);
+      const Decomposition* dec = rhs.decomposition();
+      pfmg_ = std::make_unique<PfmgPreconditioner>(dec ? dec->comm() : MPI_COMM_SELF, rhs.grid(),
+                                                   rhs.owned_global());
+      theta_block_ = std::make_unique<ThetaBlockSolver>(ctx_, rhs, *pfmg_, [this] {
+        NewtonPoint p;
+        N_Vector zpred = nullptr, z = nullptr, fz = nullptr, sdata = nullptr;
+        void* user = nullptr;
+        ARKStepGetNonlinearSystemData(mem_, &p.t, &zpred, &z, &fz, &p.gamma, &sdata, &user);
+        p.z = N_VGetArrayPointer(z), p.fz = N_VGetArrayPointer(fz);
+        return p;
+      });
+      check(ARKStepSetLinearSolver(mem_, theta_block_->handle(), nullptr),
+            "ARKStepSetLinearSolver");
+      check(ARKStepSetPreconditioner(mem_, psetup, nullptr), "ARKStepSetPreconditioner");
     } else if (implicit) {
       matrix_ = SUNSparseMatrix(static_cast<sunindextype>(n_), static_cast<sunindextype>(n_),
                                 static_cast<sunindextype>(jacobian_->nonzeros()), CSC_MAT, ctx_);
@@ -320,54 +263,46 @@ class ArkodeImex final : public TimeStepper {
     }
   }
 
+  // The Theta-block solve holds only if F_I is zero on every row but Theta's: true of
+  // heat conduction, the one effect gmres_pfmg takes (schema_hydro.cpp); checked here on
+  // the initial state so that a new implicit effect cannot be solved wrongly in silence.
+  static void check_implicit_moves_theta_alone(RightHandSide& rhs, double tau,
+                                               const std::vector<double>& y) {
+    const StateLayout& L = rhs.layout();
+    std::vector<double> f(y.size());
+    rhs.evaluate(tau, y.data(), f.data(), Which::kImplicit);
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (f[i] != 0.0 && (i < L.theta() || i >= L.theta() + L.n))
+        throw std::logic_error(
+            "arkode_imex gmres_pfmg: the implicit part moves more than Theta, which its "
+            "Theta-block solve assumes");
+  }
+
   static int fe(sunrealtype t, N_Vector y, N_Vector ydot, void* ud) {
     auto* self = static_cast<ArkodeImex*>(ud);
-    const double* yd = N_VGetArrayPointer(y);
-    if (!admissible(self->rhs_->layout(), yd)) {
-      self->inadmissible_explicit_ = true;
-      return 1;
-    }
-    self->rhs_->evaluate(t, yd, N_VGetArrayPointer(ydot), Which::kExplicit);
-    return 0;
+    if (self->evaluate(t, y, ydot, Which::kExplicit)) return 0;
+    self->inadmissible_explicit_ = true;
+    return 1;
   }
   static int fi(sunrealtype t, N_Vector y, N_Vector ydot, void* ud) {
     auto* self = static_cast<ArkodeImex*>(ud);
-    const double* yd = N_VGetArrayPointer(y);
-    if (!admissible(self->rhs_->layout(), yd)) return 1;  // Newton retries with a smaller step
-    self->rhs_->evaluate(t, yd, N_VGetArrayPointer(ydot), Which::kImplicit);
-    return 0;
+    return self->evaluate(t, y, ydot, Which::kImplicit) ? 0 : 1;  // 1: Newton retries smaller
   }
   static int psetup(sunrealtype t, N_Vector y, N_Vector, sunbooleantype jok,
                     sunbooleantype* jcur, sunrealtype gamma, void* ud) {
     auto* self = static_cast<ArkodeImex*>(ud);
-    const auto start = std::chrono::steady_clock::now();
-    const double* yd = N_VGetArrayPointer(y);
-    if (!jok || !self->frozen_) {  // new coefficients
-      const Derived& d = self->rhs_->derived_at(t, yd, kTransport);
-      self->kappa_ = d.kappa;
-      self->nu_.assign(yd + self->rhs_->layout().nu(),
-                       yd + self->rhs_->layout().nu() + self->rhs_->layout().n);
+    RightHandSide& rhs = *self->rhs_;
+    if (!jok || !self->frozen_) {  // new coefficients (a collective call)
+      const double* state = self->state_of(y);
+      self->kappa_ = rhs.derived_at(t, state, kTransport).kappa;  // on the block
+      self->nu_.assign(state + rhs.layout().nu(), state + rhs.layout().nu() + rhs.layout().n);
       self->frozen_ = true;
       *jcur = SUNTRUE;
     } else {
       *jcur = SUNFALSE;
     }
-    self->pfmg_->setup(self->rhs_->neighbours(), self->nu_.data(), self->kappa_, gamma);
-    self->setup_seconds_ +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return 0;
-  }
-  static int psolve(sunrealtype, N_Vector, N_Vector, N_Vector r, N_Vector z, sunrealtype,
-                    sunrealtype, int, void* ud) {
-    auto* self = static_cast<ArkodeImex*>(ud);
-    const auto start = std::chrono::steady_clock::now();
-    const StateLayout& L = self->rhs_->layout();
-    const double* rd = N_VGetArrayPointer(r);
-    double* zd = N_VGetArrayPointer(z);
-    std::copy(rd, rd + self->n_, zd);  // the identity on nu, p and the clock
-    self->pfmg_->solve(rd + L.theta(), zd + L.theta());
-    self->solve_seconds_ +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    self->pfmg_->setup(self->nu_.data(), self->kappa_, rhs.neighbours(), rhs.block(), rhs.owned(),
+                       gamma);
     return 0;
   }
   static int jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* ud, N_Vector, N_Vector,
@@ -391,11 +326,13 @@ class ArkodeImex final : public TimeStepper {
   RightHandSide* rhs_ = nullptr;
   std::unique_ptr<ImplicitJacobian> jacobian_;
   std::unique_ptr<PfmgPreconditioner> pfmg_;  // the Krylov path's
-  std::vector<double> nu_, kappa_;             // its frozen coefficients
+  std::unique_ptr<ThetaBlockSolver> theta_block_;
+  std::vector<double> nu_, kappa_;  // its frozen coefficients
   bool frozen_ = false;
-  double setup_seconds_ = 0.0, solve_seconds_ = 0.0;
   double tau_ = 0.0;
   bool inadmissible_explicit_ = false;
+  bool clock_here_ = true;                // whether ARKODE's vector holds the clock here
+  std::vector<double> y_full_, dy_full_;  // with a decomposition: the state for F
 };
 
 }  // namespace

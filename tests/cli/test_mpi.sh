@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The hydro's MPI domain decomposition (docs/hydro.md, "Running on many ranks"): every explicit
 # stepper on 1, 2, 3 and 4 ranks gives the serial run's fields bit for bit after at least 500
-# steps of prl2004-hd physics, and its series and summary.json to 1e-12 (compare_runs.py); a
+# steps of prl2004-hd physics, and its series and summary.json to 1e-12 (compare_runs.py);
+# arkode_imex with GMRES + PFMG on 2 and 4 ranks gives the serial run within its tolerance; a
 # checkpoint written on 2 ranks resumes on 1 and on 3 to the uninterrupted run's result; SIGTERM
 # to mpirun checkpoints; bad splits and serial-only modules are refused with exit 2 and a
 # message, never a hang.
@@ -47,6 +48,29 @@ ens=(--quiet --set hydro.transport.model=enskog --set hydro.end.value=100 --set 
   mpi 4 run prl2004-hd "${ens[@]}" --process-grid 2x2 --out "$tmp/enskog-2x2" ||
   { echo "FAIL: enskog runs"; fail=1; }
 compare "$tmp/enskog-serial" "$tmp/enskog-2x2"
+# arkode_imex's Krylov path over the ranks (hypre's struct grid spans them): not bit for bit
+# (PFMG's cycles and GMRES's sums depend on the split), but within its tolerance: at rtol 1e-6
+# the fields at tau = 200 agree to ~6e-6 of their largest value, E/E_HCS to ~1e-8.
+imex=(--quiet --set hydro.integrator=arkode_imex --set hydro.implicit_solver=gmres_pfmg
+      --set hydro.rtol=1e-6 --set hydro.end.unit=tau --set hydro.end.value=200
+      --set output.snapshot_unit=tau --set "output.snapshots=[200]")
+"$bin" run prl2004-hd "${imex[@]}" --out "$tmp/imex-serial" &&
+  mpi 2 run prl2004-hd "${imex[@]}" --out "$tmp/imex-2" &&
+  mpi 4 run prl2004-hd "${imex[@]}" --process-grid 2x2 --out "$tmp/imex-2x2" ||
+  { echo "FAIL: arkode_imex gmres_pfmg runs"; fail=1; }
+compare "$tmp/imex-serial" "$tmp/imex-2" "$tmp/imex-2x2" --fields-only --fields-tolerance 5e-5
+/usr/bin/python3 - "$tmp"/imex-{serial,2,2x2}/summary.json <<'PY' || fail=1
+import json, sys
+runs = [json.load(open(f)) for f in sys.argv[1:]]
+ref = runs[0]["final"]["E_over_E_HCS"]
+for r in runs:
+    assert r["status"] == "completed" and r["final"]["tau"] == 200.0, r["status"]
+    e = r["final"]["E_over_E_HCS"]
+    assert abs(e - ref) < 1e-6 * ref, (r["parallel"], e, ref)
+    assert r["integrator"]["linear_iterations"] > 0, r["integrator"]
+print("arkode_imex gmres_pfmg, E/E_HCS at tau = 200 on 1, 2, 4 ranks:",
+      [r["final"]["E_over_E_HCS"] for r in runs])
+PY
 /usr/bin/python3 - "$tmp/ssp_rk3-3/summary.json" "$tmp/ssp_rk3-2x2/summary.json" <<'PY' || fail=1
 import json, sys
 a, b = (json.load(open(f))["parallel"] for f in sys.argv[1:])

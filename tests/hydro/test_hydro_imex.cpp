@@ -1,10 +1,15 @@
 // The IMEX path (arkode_imex): the sparse Jacobian of the implicit part, conservation,
 // accuracy against the linear theory (time_steppers.hpp, implicit_jacobian.hpp).
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <tuple>
 #include <viscogas/hydro/implicit_jacobian.hpp>
+#include <viscogas/hydro/krylov.hpp>
 #include <viscogas/linear/modes.hpp>
 
 #include "hydro_setup.hpp"
@@ -73,6 +78,100 @@ TEST_CASE("the implicit part's coloured sparse Jacobian equals the dense one, co
   const double rel = jac.check_product(*s.rhs, 1.0, y.data(), values.data());
   INFO("relative |J v - directional difference| " << rel << ", colours " << jac.colours());
   CHECK(rel < 1e-5);
+}
+
+TEST_CASE(
+    "the Theta-block GMRES solves the whole Newton system I - gamma J, coupling to nu included",
+    "[unit]") {
+  // Heat conduction alone implicit, a temperature mode with a density ripple, a stiff gamma
+  // (gamma kappa^/h^2 ~ 10). b = (I - gamma J) x_true with J the coloured sparse Jacobian and
+  // x_true nonzero on every row, so b_nu != 0 and the Theta rows need the coupling term
+  // gamma J_Tnu b_nu. The Theta-block solve must return x_true to the accuracy of the
+  // difference quotients, and x = b exactly on the rows nothing implicit moves.
+  // 32 x 32 takes PFMG with red-black Gauss-Seidel; on 40 x 30 those cycles do not repeat
+  // (krylov.hpp) and the setup falls back to weighted Jacobi.
+  for (const auto& [nx, ny, jacobi] : {std::tuple{32, 32, 0L}, std::tuple{40, 30, 1L}}) {
+    INFO("grid " << nx << " x " << ny);
+    Setup s(nx, ny, 300.0, kAllEffects);
+    s.rhs->set_implicit({"heat_conduction"});
+    auto y = s.initial(temperature_mode(0.2));
+    const hydro::StateLayout& L = s.rhs->layout();
+    const std::size_t n = y.size(), T = L.theta(), cells = L.n;
+    for (std::size_t k = 0; k < cells; ++k)
+      y[L.nu() + k] *= 1.0 + 0.1 * std::sin(0.9 * static_cast<double>(k));
+    const double t = 1.0, gamma = 200.0;
+    std::vector<double> fy(n);
+    s.rhs->evaluate(t, y.data(), fy.data(), hydro::Which::kImplicit);
+    hydro::ImplicitJacobian jac(*s.rhs);
+    std::vector<double> values(jac.nonzeros());
+    jac.evaluate(*s.rhs, t, y.data(), fy.data(), values.data());
+    const auto times_j = [&](const std::vector<double>& v) {  // J v from the CSC pattern
+      std::vector<double> out(n, 0.0);
+      for (std::size_t col = 0; col < n; ++col)
+        for (auto p = jac.start()[col]; p < jac.start()[col + 1]; ++p)
+          out[jac.index()[p]] += values[p] * v[col];
+      return out;
+    };
+    std::vector<double> x_true(n), ewt(n);  // ewt: ARKODE's weights at rtol 1e-6
+    for (std::size_t i = 0; i < n; ++i) {
+      ewt[i] = 1.0 / (1e-6 * std::abs(y[i]) + 1e-8);
+      x_true[i] = 1e-5 * std::abs(y[i]) * std::sin(0.37 * static_cast<double>(i) + 0.2);
+    }
+    std::vector<double> b = x_true;
+    const auto jx = times_j(x_true);
+    for (std::size_t i = 0; i < n; ++i) b[i] -= gamma * jx[i];
+    const auto theta_wrms = [&](const std::vector<double>& v) {
+      double sum = 0.0;
+      for (std::size_t k = T; k < T + cells; ++k) sum += (v[k] * ewt[k]) * (v[k] * ewt[k]);
+      return std::sqrt(sum / static_cast<double>(cells));
+    };
+    // What the coupling moves on the Theta rows: gamma J_To x_o.
+    std::vector<double> x_other = x_true;
+    std::fill(x_other.begin() + T, x_other.begin() + T + cells, 0.0);
+    auto coupling = times_j(x_other);
+    for (double& c : coupling) c *= gamma;
+
+    SUNContext ctx = nullptr;
+    REQUIRE(SUNContext_Create(nullptr, &ctx) == 0);
+    {
+      hydro::PfmgPreconditioner pfmg(MPI_COMM_SELF, s.rhs->grid(), s.rhs->owned_global());
+      const hydro::Derived& d = s.rhs->derived_at(t, y.data(), hydro::kTransport);
+      pfmg.setup(y.data() + L.nu(), d.kappa, s.rhs->neighbours(), s.rhs->block(), s.rhs->owned(),
+                 gamma);
+      CHECK(pfmg.jacobi_setups() == jacobi);
+      hydro::ThetaBlockSolver solver(ctx, *s.rhs, pfmg, [&] {
+        return hydro::NewtonPoint{t, y.data(), fy.data(), gamma};
+      });
+      std::vector<double> x(n, 0.0), rhs_b = b;
+      N_Vector xv = N_VMake_Serial(static_cast<sunindextype>(n), x.data(), ctx);
+      N_Vector bv = N_VMake_Serial(static_cast<sunindextype>(n), rhs_b.data(), ctx);
+      N_Vector wv = N_VMake_Serial(static_cast<sunindextype>(n), ewt.data(), ctx);
+      SUNLinearSolver ls = solver.handle();
+      REQUIRE(SUNLinSolInitialize(ls) == 0);
+      REQUIRE(SUNLinSolSetup(ls, nullptr) == 0);
+      REQUIRE(SUNLinSolSetScalingVectors(ls, wv, wv) == 0);
+      SUNLinSolSetZeroGuess(ls, SUNTRUE);
+      // ARKODE's form of the tolerance: a WRMS bound times sqrt(length), here 1e-7.
+      const int flag =
+          SUNLinSolSolve(ls, nullptr, xv, bv, 1e-7 * std::sqrt(static_cast<double>(n)));
+      std::vector<double> err(n);
+      for (std::size_t i = 0; i < n; ++i) err[i] = x[i] - x_true[i];
+      const double rel = theta_wrms(err) / theta_wrms(x_true);
+      const double coupled = theta_wrms(coupling) / theta_wrms(x_true);
+      INFO("flag " << flag << ", GMRES iterations " << SUNLinSolNumIters(ls) << ", products "
+                   << solver.products() << ", |x_T - x_true_T| / |x_true_T| " << rel
+                   << ", |gamma J_To x_o| / |x_true_T| " << coupled);
+      CHECK(flag == SUNLS_SUCCESS);
+      CHECK(rel < 1e-5);
+      CHECK(coupled > 1e-2);  // leaving the coupling out would err by over 1000 times more
+      bool others_exact = true;
+      for (std::size_t i = 0; i < n; ++i)
+        if ((i < T || i >= T + cells) && x[i] != b[i]) others_exact = false;
+      CHECK(others_exact);
+      for (N_Vector v : {xv, bv, wv}) N_VDestroy(v);
+    }
+    SUNContext_Free(&ctx);
+  }
 }
 
 TEST_CASE("arkode_imex conserves mass and momentum to round-off over a noisy run", "[stability]") {
