@@ -141,13 +141,14 @@ TEST_CASE("prl2004-hd with arkode_imex: runs end to end and reports its Newton a
   fs::remove_all(out);
 }
 
-TEST_CASE("arkode_imex: GMRES + PFMG and KLU follow one trajectory over 300 collisions of prl2004-hd",
+TEST_CASE("arkode_imex: GMRES + PFMG and KLU follow one trajectory over 500 collisions of prl2004-hd",
           "[stability]") {
-  // The clustering run from thermal_modes to C = 300 (clusters form near C = 143): the two
-  // Newton solvers differ by the Newton and Krylov tolerances only, so the milestones and the
-  // final state agree to well within what a different rtol would change (measured: E/E_HCS
-  // 6.9117 and 6.9113, clusters at C = 143.35 and 143.50; rtol 1e-7 instead moves them by
-  // more). ~18 s.
+  // The clustering run from thermal_modes to tau = 1000 (C ~ 597; clusters form near
+  // C = 143), both ending at that tau exactly: the two Newton solvers differ by the Newton
+  // and Krylov tolerances only (rtol 1e-6), so the milestones and the final state agree to
+  // within the integration error itself (3.3e-4 at rtol 1e-6 on this problem, bench
+  // work-precision --problem cluster; measured here: E/E_HCS 17.6795 and 17.6789, 3.4e-5
+  // apart; clusters at C = 143.35 and 143.38). ~40 s.
   nlohmann::json j[2];
   int m = 0;
   for (const std::string solver : {"klu", "gmres_pfmg"}) {
@@ -155,7 +156,7 @@ TEST_CASE("arkode_imex: GMRES + PFMG and KLU follow one trajectory over 300 coll
     fs::remove_all(out);
     const auto c = cases::load_case(
         "prl2004-hd", {"hydro.integrator=\"arkode_imex\"", "hydro.implicit_solver=\"" + solver + "\"",
-                       "hydro.end.value=300.0", "output.snapshots=[]"});
+                       "hydro.end.unit=\"tau\"", "hydro.end.value=1000.0", "output.snapshots=[]"});
     app::run_case(c, {out, false, true, "test"});
     std::ifstream in(out / "summary.json");
     j[m++] = nlohmann::json::parse(in);
@@ -169,8 +170,9 @@ TEST_CASE("arkode_imex: GMRES + PFMG and KLU follow one trajectory over 300 coll
   const double c0 = j[0]["milestones_collisions"]["clusters_form"];
   const double c1 = j[1]["milestones_collisions"]["clusters_form"];
   INFO("E/E_HCS " << e0 << " and " << e1 << "; clusters form at C = " << c0 << " and " << c1);
-  CHECK(std::abs(e1 - e0) < 1e-3 * e0);
+  CHECK(std::abs(e1 - e0) < 2e-4 * e0);
   CHECK(std::abs(c1 - c0) < 1.0);
+  CHECK(j[1]["final"]["collisions"].get<double>() > 500.0);
   CHECK(j[1]["integrator"]["linear_iterations"].get<long>() <=
         2 * j[1]["integrator"]["newton_iterations"].get<long>());
 }
