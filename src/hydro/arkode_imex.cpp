@@ -49,9 +49,8 @@ SuiteSparse_long nested_dissection(SuiteSparse_long n, SuiteSparse_long* col_sta
   return ok ? 1 : 0;  // KLU: 0 is a failure
 }
 
-// Serial: an NVECTOR_SERIAL over the state. With a decomposition (the Krylov path only):
-// an NVECTOR_PARALLEL over every rank's owned cells and the clock on rank 0 only, as
-// arkode_erk's (time_steppers.cpp), so that ARKODE's norms are those of the serial vector.
+// On an ArkodeStateVector (time_steppers.hpp): serial, or with a decomposition (the Krylov
+// path only) parallel over the ranks' owned cells.
 class ArkodeImex final : public TimeStepper {
  public:
   ArkodeImex(const StepperOptions& o, std::size_t n) : opts_(o), n_(n) {
@@ -63,7 +62,8 @@ class ArkodeImex final : public TimeStepper {
     if (solver_) SUNLinSolFree(solver_);
     if (matrix_) SUNMatDestroy(matrix_);
     if (constraints_) N_VDestroy(constraints_);
-    if (y_) N_VDestroy(y_);
+    theta_block_.reset();
+    y_.reset();
     if (ctx_) SUNContext_Free(&ctx_);
   }
   std::string name() const override { return "arkode_imex"; }
@@ -71,12 +71,17 @@ class ArkodeImex final : public TimeStepper {
   double step(RightHandSide& rhs, double tau, std::vector<double>& y, double max_dt) override {
     rhs_ = &rhs;
     if (theta_block_) theta_block_->bind(rhs);
-    if (!y_) make_vector(rhs);
-    copy_shared(y.data(), N_VGetArrayPointer(y_));
+    if (!y_) {
+      if (rhs.decomposition() && rhs.has_implicit() && opts_.implicit_solver != "gmres_pfmg")
+        throw std::logic_error("arkode_imex: KLU is serial; with a decomposition only gmres_pfmg");
+      y_ = std::make_unique<ArkodeStateVector>(rhs, n_, ctx_);
+    }
+    y_->load(y);
     if (!mem_) {
       create(rhs, tau, y);
     } else if (arkode_restart_needed(tau, tau_)) {
-      check(ARKStepReInit(mem_, fe, rhs.has_implicit() ? fi : nullptr, tau, y_), "ARKStepReInit");
+      check(ARKStepReInit(mem_, fe, rhs.has_implicit() ? fi : nullptr, tau, y_->get()),
+            "ARKStepReInit");
       check(ARKStepSetInitStep(mem_, forward_euler_step(rhs, tau, y)), "ARKStepSetInitStep");
     }
     tau_ = tau;
@@ -84,19 +89,14 @@ class ArkodeImex final : public TimeStepper {
     sunrealtype reached = tau;
     inadmissible_explicit_ = false;
     const int flag =
-        ARKStepEvolve(mem_, arkode_output_time(tau, max_dt), y_, &reached, ARK_ONE_STEP);
+        ARKStepEvolve(mem_, arkode_output_time(tau, max_dt), y_->get(), &reached, ARK_ONE_STEP);
     if (flag < 0) {
       if (inadmissible_explicit_)
         throw std::runtime_error(
             "ARKODE ARKStep: an explicit stage reached a non-positive density or temperature");
       throw std::runtime_error(std::string("ARKODE ARKStep: ") + ARKStepGetReturnFlagName(flag));
     }
-    copy_shared(N_VGetArrayPointer(y_), y.data());
-    if (rhs.decomposition()) {  // the clock, from rank 0 to all
-      double clock = clock_here_ ? y[n_ - 1] : -INFINITY;
-      rhs.max({&clock, 1});
-      y[n_ - 1] = clock;
-    }
+    y_->store(rhs, y);
     long fails = 0;
     ARKStepGetNumErrTestFails(mem_, &fails);
     failed_ = fails;
@@ -163,47 +163,13 @@ class ArkodeImex final : public TimeStepper {
     if (flag < 0) throw std::runtime_error(std::string("ARKODE: ") + what + " failed");
   }
 
-  void make_vector(const RightHandSide& rhs) {
-    const Decomposition* dec = rhs.decomposition();
-    if (!dec) {
-      y_ = N_VNew_Serial(static_cast<sunindextype>(n_), ctx_);
-      return;
-    }
-    if (rhs.has_implicit() && opts_.implicit_solver != "gmres_pfmg")
-      throw std::logic_error("arkode_imex: KLU is serial; with a decomposition only gmres_pfmg");
-    clock_here_ = dec->rank() == 0;
-    const auto local = static_cast<sunindextype>(n_ - 1 + (clock_here_ ? 1 : 0));
-    const auto global = static_cast<sunindextype>(StateLayout(rhs.grid()).size());
-    y_ = N_VNew_Parallel(dec->comm(), local, global, ctx_);
-    y_full_.resize(n_);
-    dy_full_.resize(n_);
-  }
-  // Between a state (n_ values: fields, clock) and ARKODE's vector (without the clock off
-  // rank 0), either way: the values both hold.
-  void copy_shared(const double* from, double* to) const {
-    std::copy(from, from + n_ - 1 + (clock_here_ ? 1 : 0), to);
-  }
-  // The state F reads for ARKODE's vector y: y itself when serial, else completed with a
-  // clock (unread by F) in y_full_.
-  const double* state_of(N_Vector y) {
-    if (y_full_.empty()) return N_VGetArrayPointer(y);
-    y_full_.back() = 0.0;
-    copy_shared(N_VGetArrayPointer(y), y_full_.data());
-    return y_full_.data();
-  }
   // dy = F(t, y) (the part asked for) into ARKODE's vector ydot; false if y is not
   // admissible on some rank (every rank returns the same, as ARKODE's decisions must agree).
   bool evaluate(double t, N_Vector y, N_Vector ydot, Which which) {
-    const double* state = state_of(y);
-    double ok = admissible(rhs_->layout(), state) ? 1.0 : 0.0;
+    double ok = admissible(rhs_->layout(), y_->state_of(y)) ? 1.0 : 0.0;
     rhs_->min({&ok, 1});
     if (ok != 1.0) return false;
-    if (y_full_.empty()) {
-      rhs_->evaluate(t, state, N_VGetArrayPointer(ydot), which);
-    } else {
-      rhs_->evaluate(t, state, dy_full_.data(), which);
-      copy_shared(dy_full_.data(), N_VGetArrayPointer(ydot));
-    }
+    y_->evaluate(*rhs_, t, y, ydot, which);
     return true;
   }
 
@@ -211,7 +177,7 @@ class ArkodeImex final : public TimeStepper {
     const bool implicit = rhs.has_implicit();
     const bool krylov = implicit && opts_.implicit_solver == "gmres_pfmg";
     if (implicit && !krylov) jacobian_ = std::make_unique<ImplicitJacobian>(rhs);
-    mem_ = ARKStepCreate(fe, implicit ? fi : nullptr, tau, y_, ctx_);
+    mem_ = ARKStepCreate(fe, implicit ? fi : nullptr, tau, y_->get(), ctx_);
     if (!mem_) throw std::runtime_error("ARKStepCreate failed");
     check(ARKStepSetUserData(mem_, this), "ARKStepSetUserData");
     check(ARKStepSetOrder(mem_, opts_.order), "ARKStepSetOrder");
@@ -224,7 +190,7 @@ class ArkodeImex final : public TimeStepper {
     check(ARKStepSetPredictorMethod(mem_, 1), "ARKStepSetPredictorMethod");
     check(ARKStepSetInitStep(mem_, forward_euler_step(rhs, tau, y)), "ARKStepSetInitStep");
     const StateLayout& L = rhs.layout();
-    constraints_ = N_VClone(y_);
+    constraints_ = N_VClone(y_->get());
     N_VConst(0.0, constraints_);
     double* c = N_VGetArrayPointer(constraints_);
     std::fill(c + L.nu(), c + L.nu() + L.n, 2.0);  // 2: > 0 (ARKODE's convention)
@@ -253,7 +219,7 @@ class ArkodeImex final : public TimeStepper {
     } else if (implicit) {
       matrix_ = SUNSparseMatrix(static_cast<sunindextype>(n_), static_cast<sunindextype>(n_),
                                 static_cast<sunindextype>(jacobian_->nonzeros()), CSC_MAT, ctx_);
-      solver_ = SUNLinSol_KLU(y_, matrix_, ctx_);
+      solver_ = SUNLinSol_KLU(y_->get(), matrix_, ctx_);
       if (!matrix_ || !solver_) throw std::runtime_error("SUNDIALS sparse matrix or KLU failed");
       sun_klu_common* klu = SUNLinSol_KLUGetCommon(solver_);
       klu->ordering = 3;  // the user ordering
@@ -293,7 +259,7 @@ class ArkodeImex final : public TimeStepper {
     auto* self = static_cast<ArkodeImex*>(ud);
     RightHandSide& rhs = *self->rhs_;
     if (!jok || !self->frozen_) {  // new coefficients (a collective call)
-      const double* state = self->state_of(y);
+      const double* state = self->y_->state_of(y);
       self->kappa_ = rhs.derived_at(t, state, kTransport).kappa;  // on the block
       self->nu_.assign(state + rhs.layout().nu(), state + rhs.layout().nu() + rhs.layout().n);
       self->frozen_ = true;
@@ -319,7 +285,8 @@ class ArkodeImex final : public TimeStepper {
   StepperOptions opts_;
   std::size_t n_;
   SUNContext ctx_ = nullptr;
-  N_Vector y_ = nullptr, constraints_ = nullptr;
+  std::unique_ptr<ArkodeStateVector> y_;
+  N_Vector constraints_ = nullptr;
   SUNMatrix matrix_ = nullptr;
   SUNLinearSolver solver_ = nullptr;
   void* mem_ = nullptr;
@@ -331,8 +298,6 @@ class ArkodeImex final : public TimeStepper {
   bool frozen_ = false;
   double tau_ = 0.0;
   bool inadmissible_explicit_ = false;
-  bool clock_here_ = true;                // whether ARKODE's vector holds the clock here
-  std::vector<double> y_full_, dy_full_;  // with a decomposition: the state for F
 };
 
 }  // namespace

@@ -285,9 +285,8 @@ sunrealtype reproducible_wrms_norm(N_Vector x, N_Vector w) {
                             static_cast<double>(N_VGetLength(x)));
 }
 
-// ARKODE ERKStep, adaptive, one internal step per call. Serial: an NVECTOR_SERIAL over the
-// state. With a decomposition: an NVECTOR_PARALLEL over every rank's owned cells and the
-// clock on rank 0 only, so that ARKODE's error norms are those of the serial run's vector.
+// ARKODE ERKStep, adaptive, one internal step per call, on an ArkodeStateVector whose
+// norm is reproducible_wrms_norm (a run on P ranks is the serial run bit for bit).
 class ArkodeErk final : public TimeStepper {
  public:
   ArkodeErk(const StepperOptions& o, std::size_t n) : opts_(o), n_(n) {
@@ -296,7 +295,7 @@ class ArkodeErk final : public TimeStepper {
   }
   ~ArkodeErk() override {
     if (mem_) ERKStepFree(&mem_);
-    if (y_) N_VDestroy(y_);
+    y_.reset();
     if (ctx_) SUNContext_Free(&ctx_);
   }
   std::string name() const override { return "arkode_erk"; }
@@ -304,10 +303,13 @@ class ArkodeErk final : public TimeStepper {
 
   double step(RightHandSide& rhs, double tau, Vec& y, double max_dt) override {
     rhs_ = &rhs;
-    if (!y_) make_vector(rhs);
-    copy_shared(y.data(), N_VGetArrayPointer(y_));
+    if (!y_) {
+      y_ = std::make_unique<ArkodeStateVector>(rhs, n_, ctx_);
+      y_->get()->ops->nvwrmsnorm = reproducible_wrms_norm;  // the clones ARKODE makes inherit it
+    }
+    y_->load(y);
     if (!mem_) {
-      mem_ = ERKStepCreate(f, tau, y_, ctx_);
+      mem_ = ERKStepCreate(f, tau, y_->get(), ctx_);
       if (!mem_) throw std::runtime_error("ERKStepCreate failed");
       ERKStepSetUserData(mem_, this);
       ERKStepSetOrder(mem_, opts_.order);
@@ -316,22 +318,17 @@ class ArkodeErk final : public TimeStepper {
       ERKStepSetInitStep(mem_, forward_euler_step(rhs, tau, y));
       tau_ = tau;
     } else if (arkode_restart_needed(tau, tau_)) {
-      ERKStepReInit(mem_, f, tau, y_);
+      ERKStepReInit(mem_, f, tau, y_->get());
       ERKStepSetInitStep(mem_, forward_euler_step(rhs, tau, y));
       tau_ = tau;
     }
     if (std::isfinite(max_dt)) ERKStepSetStopTime(mem_, tau + max_dt);
     sunrealtype reached = tau;
     const int flag =
-        ERKStepEvolve(mem_, arkode_output_time(tau, max_dt), y_, &reached, ARK_ONE_STEP);
+        ERKStepEvolve(mem_, arkode_output_time(tau, max_dt), y_->get(), &reached, ARK_ONE_STEP);
     if (flag < 0)
       throw std::runtime_error(std::string("ARKODE ERKStep: ") + ERKStepGetReturnFlagName(flag));
-    copy_shared(N_VGetArrayPointer(y_), y.data());
-    if (rhs.decomposition()) {  // the clock, from rank 0 to all
-      double clock = clock_here_ ? y[n_ - 1] : -INFINITY;
-      rhs.max({&clock, 1});
-      y[n_ - 1] = clock;
-    }
+    y_->store(rhs, y);
     long fails = 0;
     ERKStepGetNumErrTestFails(mem_, &fails);
     failed_ = fails;
@@ -342,47 +339,18 @@ class ArkodeErk final : public TimeStepper {
   }
 
  private:
-  void make_vector(const RightHandSide& rhs) {
-    const Decomposition* dec = rhs.decomposition();
-    if (!dec) {
-      y_ = N_VNew_Serial(static_cast<sunindextype>(n_), ctx_);
-      y_->ops->nvwrmsnorm = reproducible_wrms_norm;  // the clones ARKODE makes inherit it
-      return;
-    }
-    clock_here_ = dec->rank() == 0;
-    const auto local = static_cast<sunindextype>(n_ - 1 + (clock_here_ ? 1 : 0));
-    const auto global = static_cast<sunindextype>(StateLayout(rhs.grid()).size());
-    y_ = N_VNew_Parallel(dec->comm(), local, global, ctx_);
-    y_->ops->nvwrmsnorm = reproducible_wrms_norm;
-    y_full_.resize(n_);
-    dy_full_.resize(n_);
-  }
-  // Between a state (n_ values: fields, clock) and ARKODE's vector (without the clock off
-  // rank 0), either way: the values both hold.
-  void copy_shared(const double* from, double* to) const {
-    std::copy(from, from + n_ - 1 + (clock_here_ ? 1 : 0), to);
-  }
   static int f(sunrealtype t, N_Vector y, N_Vector ydot, void* ud) {
     auto* self = static_cast<ArkodeErk*>(ud);
-    if (self->y_full_.empty()) {
-      self->rhs_->evaluate(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
-      return 0;
-    }
-    self->y_full_.back() = 0.0;  // the clock, unread by F
-    self->copy_shared(N_VGetArrayPointer(y), self->y_full_.data());
-    self->rhs_->evaluate(t, self->y_full_.data(), self->dy_full_.data());
-    self->copy_shared(self->dy_full_.data(), N_VGetArrayPointer(ydot));
+    self->y_->evaluate(*self->rhs_, t, y, ydot, Which::kAll);
     return 0;
   }
   StepperOptions opts_;
   std::size_t n_;
   SUNContext ctx_ = nullptr;
-  N_Vector y_ = nullptr;
+  std::unique_ptr<ArkodeStateVector> y_;
   void* mem_ = nullptr;
   RightHandSide* rhs_ = nullptr;
   double tau_ = 0.0;
-  bool clock_here_ = true;                // whether ARKODE's vector holds the clock here
-  std::vector<double> y_full_, dy_full_;  // with a decomposition: the state for F
 };
 
 }  // namespace
@@ -417,6 +385,62 @@ double forward_euler_step(RightHandSide& rhs, double tau, const std::vector<doub
   double dt_fe = 0.0;
   rhs.evaluate(tau, y.data(), f.data(), Which::kAll, &dt_fe);
   return dt_fe;
+}
+
+ArkodeStateVector::ArkodeStateVector(const RightHandSide& rhs, std::size_t state_size,
+                                     SUNContext ctx)
+    : n_(state_size) {
+  const Decomposition* dec = rhs.decomposition();
+  if (!dec) {
+    v_ = N_VNew_Serial(static_cast<sunindextype>(n_), ctx);
+  } else {
+    clock_here_ = dec->rank() == 0;
+    const auto local = static_cast<sunindextype>(n_ - 1 + (clock_here_ ? 1 : 0));
+    const auto global = static_cast<sunindextype>(StateLayout(rhs.grid()).size());
+    v_ = N_VNew_Parallel(dec->comm(), local, global, ctx);
+    y_full_.resize(n_);
+    dy_full_.resize(n_);
+  }
+  if (!v_) throw std::runtime_error("SUNDIALS: ARKODE's state vector could not be created");
+}
+
+ArkodeStateVector::~ArkodeStateVector() {
+  N_VDestroy(v_);
+}
+
+void ArkodeStateVector::copy_shared(const double* from, double* to) const {
+  std::copy(from, from + n_ - 1 + (clock_here_ ? 1 : 0), to);
+}
+
+void ArkodeStateVector::load(const std::vector<double>& state) {
+  copy_shared(state.data(), N_VGetArrayPointer(v_));
+}
+
+void ArkodeStateVector::store(const RightHandSide& rhs, std::vector<double>& state) const {
+  copy_shared(N_VGetArrayPointer(v_), state.data());
+  if (rhs.decomposition()) {  // the clock, from rank 0 to all
+    double clock = clock_here_ ? state[n_ - 1] : -INFINITY;
+    rhs.max({&clock, 1});
+    state[n_ - 1] = clock;
+  }
+}
+
+const double* ArkodeStateVector::state_of(N_Vector y) {
+  if (y_full_.empty()) return N_VGetArrayPointer(y);
+  y_full_.back() = 0.0;  // the clock, unread by F
+  copy_shared(N_VGetArrayPointer(y), y_full_.data());
+  return y_full_.data();
+}
+
+void ArkodeStateVector::evaluate(RightHandSide& rhs, double tau, N_Vector y, N_Vector ydot,
+                                 Which which) {
+  const double* state = state_of(y);
+  if (y_full_.empty()) {
+    rhs.evaluate(tau, state, N_VGetArrayPointer(ydot), which);
+    return;
+  }
+  rhs.evaluate(tau, state, dy_full_.data(), which);
+  copy_shared(dy_full_.data(), N_VGetArrayPointer(ydot));
 }
 
 bool arkode_restart_needed(double tau, double last_reached) {

@@ -35,6 +35,9 @@
 // step of the enabled effects (RightHandSide::evaluate with dt_fe), so that the same cfl
 // gives every method the same margin to its strong-stability limit.
 
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_nvector.h>
+
 #include <memory>
 #include <string>
 #include <utility>
@@ -119,6 +122,33 @@ double forward_euler_step(RightHandSide& rhs, double tau, const std::vector<doub
 // count: then no stop time is set, and the output time is only far away).
 bool arkode_restart_needed(double tau, double last_reached);
 double arkode_output_time(double tau, double max_dt);
+// ARKODE's vector of the hydro state (fields and clock), for the two ARKODE steppers.
+// Serial: an NVECTOR_SERIAL over the state. With a decomposition: an NVECTOR_PARALLEL over
+// every rank's owned cells and the clock on rank 0 only, so that ARKODE's norms are those of
+// the serial run's vector.
+class ArkodeStateVector {
+ public:
+  ArkodeStateVector(const RightHandSide& rhs, std::size_t state_size, SUNContext ctx);
+  ~ArkodeStateVector();
+  ArkodeStateVector(const ArkodeStateVector&) = delete;
+  ArkodeStateVector& operator=(const ArkodeStateVector&) = delete;
+  N_Vector get() const { return v_; }
+  // A state (fields, clock) into the vector; the vector back into a state, with the clock
+  // from rank 0 on every rank (a collective call with a decomposition).
+  void load(const std::vector<double>& state);
+  void store(const RightHandSide& rhs, std::vector<double>& state) const;
+  // dy = F(tau, y) (the part asked for) for a vector y of this layout into ydot: F reads
+  // y itself when serial, else y completed with a clock (unread by F).
+  const double* state_of(N_Vector y);
+  void evaluate(RightHandSide& rhs, double tau, N_Vector y, N_Vector ydot, Which which);
+
+ private:
+  void copy_shared(const double* from, double* to) const;  // the values both layouts hold
+  std::size_t n_;
+  bool clock_here_ = true;                // whether the vector holds the clock on this rank
+  std::vector<double> y_full_, dy_full_;  // with a decomposition: the state for F
+  N_Vector v_ = nullptr;
+};
 // The IMEX stepper (src/hydro/arkode_imex.cpp); make_time_stepper calls it.
 std::unique_ptr<TimeStepper> make_arkode_imex(const StepperOptions& o, std::size_t state_size);
 const std::vector<std::string>& time_stepper_names();
