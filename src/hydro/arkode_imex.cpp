@@ -3,8 +3,6 @@
 // (time_steppers.hpp has the method; implicit_jacobian.hpp the Newton matrix).
 #include <arkode/arkode_arkstep.h>
 #include <cholmod.h>
-#include <nvector/nvector_parallel.h>
-#include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
@@ -166,10 +164,9 @@ class ArkodeImex final : public TimeStepper {
   // dy = F(t, y) (the part asked for) into ARKODE's vector ydot; false if y is not
   // admissible on some rank (every rank returns the same, as ARKODE's decisions must agree).
   bool evaluate(double t, N_Vector y, N_Vector ydot, Which which) {
-    double ok = admissible(rhs_->layout(), y_->state_of(y)) ? 1.0 : 0.0;
-    rhs_->min({&ok, 1});
-    if (ok != 1.0) return false;
-    y_->evaluate(*rhs_, t, y, ydot, which);
+    const double* state = y_->state_of(y);
+    if (!admissible(*rhs_, state)) return false;
+    y_->evaluate(*rhs_, t, state, ydot, which);
     return true;
   }
 

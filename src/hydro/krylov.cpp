@@ -34,10 +34,13 @@ constexpr int kWeightedJacobi = 1, kRedBlackGaussSeidel = 2;
 
 }  // namespace
 
-bool admissible(const StateLayout& L, const double* y) {
-  for (std::size_t k = 0; k < L.n; ++k)
-    if (!(y[L.nu() + k] > 0.0) || !(y[L.theta() + k] > 0.0)) return false;
-  return true;
+bool admissible(const RightHandSide& rhs, const double* y) {
+  const StateLayout& L = rhs.layout();
+  double ok = 1.0;
+  for (std::size_t k = 0; k < L.n && ok == 1.0; ++k)
+    if (!(y[L.nu() + k] > 0.0) || !(y[L.theta() + k] > 0.0)) ok = 0.0;
+  rhs.min({&ok, 1});
+  return ok == 1.0;
 }
 
 PfmgPreconditioner::PfmgPreconditioner(MPI_Comm comm, const Grid& global, OwnedCells owned)
@@ -219,12 +222,6 @@ N_Vector ThetaBlockSolver::view(SUNContext ctx, bool own) const {
              : N_VMake_Parallel(dec->comm(), n, all, nullptr, ctx);
 }
 
-bool ThetaBlockSolver::admissible_everywhere(const double* y) const {
-  double ok = admissible(layout_, y) ? 1.0 : 0.0;
-  rhs_->min({&ok, 1});
-  return ok == 1.0;
-}
-
 ThetaBlockSolver::~ThetaBlockSolver() {
   if (ls_) SUNLinSolFreeEmpty(ls_);
   if (inner_) SUNLinSolFree(inner_);
@@ -253,7 +250,7 @@ int ThetaBlockSolver::solve(N_Vector x, N_Vector b, double tol) {
     for (int attempt = 1;; ++attempt, sigma *= 0.25) {
       for (std::size_t i = 0; i < all; ++i)
         work_[i] = other(i) ? point_.z[i] + sigma * bd[i] : point_.z[i];
-      if (admissible_everywhere(work_.data())) break;
+      if (admissible(*rhs_, work_.data())) break;
       if (attempt == kIncrementAttempts) return SUNLS_ATIMES_FAIL_REC;
     }
     rhs_->evaluate(point_.t, work_.data(), fi_.data(), Which::kImplicit);
@@ -285,7 +282,7 @@ int ThetaBlockSolver::times(void* data, N_Vector v, N_Vector mv) {
   double sigma = 1.0 / norm;
   for (int attempt = 1;; ++attempt, sigma *= 0.25) {
     for (std::size_t k = 0; k < n; ++k) self->work_[T + k] = p.z[T + k] + sigma * vd[k];
-    if (self->admissible_everywhere(self->work_.data())) break;
+    if (admissible(*self->rhs_, self->work_.data())) break;
     if (attempt == kIncrementAttempts) return 1;  // recoverable: Newton retries a smaller step
   }
   self->rhs_->evaluate(p.t, self->work_.data(), self->fi_.data(), Which::kImplicit);

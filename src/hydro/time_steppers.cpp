@@ -341,7 +341,7 @@ class ArkodeErk final : public TimeStepper {
  private:
   static int f(sunrealtype t, N_Vector y, N_Vector ydot, void* ud) {
     auto* self = static_cast<ArkodeErk*>(ud);
-    self->y_->evaluate(*self->rhs_, t, y, ydot, Which::kAll);
+    self->y_->evaluate(*self->rhs_, t, self->y_->state_of(y), ydot, Which::kAll);
     return 0;
   }
   StepperOptions opts_;
@@ -432,9 +432,8 @@ const double* ArkodeStateVector::state_of(N_Vector y) {
   return y_full_.data();
 }
 
-void ArkodeStateVector::evaluate(RightHandSide& rhs, double tau, N_Vector y, N_Vector ydot,
+void ArkodeStateVector::evaluate(RightHandSide& rhs, double tau, const double* state, N_Vector ydot,
                                  Which which) {
-  const double* state = state_of(y);
   if (y_full_.empty()) {
     rhs.evaluate(tau, state, N_VGetArrayPointer(ydot), which);
     return;

@@ -16,8 +16,10 @@ namespace viscogas::hydro {
 
 class RightHandSide;
 
-// nu > 0 and Theta > 0 in every cell: the states the right-hand side is defined for.
-bool admissible(const StateLayout& L, const double* y);
+// nu > 0 and Theta > 0 in every cell of the state y (rhs's layout) on every rank: the states
+// the right-hand side is defined for. Collective with a decomposition, so that every rank
+// takes the same decision.
+bool admissible(const RightHandSide& rhs, const double* y);
 
 // The preconditioner: the Newton matrix M = I - gamma J of heat conduction
 // (effects/heat_conduction.cpp),
@@ -123,8 +125,7 @@ class ThetaBlockSolver {
   int solve(N_Vector x, N_Vector b, double tol);
   static int times(void* data, N_Vector v, N_Vector mv);
   static int precondition(void* data, N_Vector r, N_Vector z, double, int);
-  bool admissible_everywhere(const double* y) const;  // on every rank
-  N_Vector view(SUNContext ctx, bool own) const;      // n Theta rows, serial or parallel
+  N_Vector view(SUNContext ctx, bool own) const;  // n Theta rows, serial or parallel
 
   RightHandSide* rhs_;
   PfmgPreconditioner& pfmg_;

@@ -137,10 +137,11 @@ class ArkodeStateVector {
   // from rank 0 on every rank (a collective call with a decomposition).
   void load(const std::vector<double>& state);
   void store(const RightHandSide& rhs, std::vector<double>& state) const;
-  // dy = F(tau, y) (the part asked for) for a vector y of this layout into ydot: F reads
-  // y itself when serial, else y completed with a clock (unread by F).
+  // The state F reads for a vector y of this layout: y itself when serial, else y completed
+  // with a clock (unread by F); valid until the next call.
   const double* state_of(N_Vector y);
-  void evaluate(RightHandSide& rhs, double tau, N_Vector y, N_Vector ydot, Which which);
+  // ydot = F(tau, state) (the part asked for), state = state_of(y).
+  void evaluate(RightHandSide& rhs, double tau, const double* state, N_Vector ydot, Which which);
 
  private:
   void copy_shared(const double* from, double* to) const;  // the values both layouts hold
